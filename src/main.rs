@@ -47,19 +47,12 @@ enum Command {
     Sweep {
         #[command(flatten)]
         model: ModelArgs,
-        /// Speeds: `600rpm..2400rpm:200rpm`, or a comma list `1000rpm,1500rpm`.
-        #[arg(long)]
-        speed: Option<String>,
-        /// Oil temperatures: `40degC..120degC:20degC` or a comma list.
-        #[arg(long = "oil-temperature")]
-        oil_temperature: Option<String>,
+        #[command(flatten)]
+        axes: AxesArgs,
         /// Loads (fired, scale on the cylinder pressure above the motored curve): `0.25,0.5,1` or
         /// `0..1:0.25`. Without it the model's operating point mode and load.
         #[arg(long)]
         load: Option<String>,
-        /// Oils: `model` and/or library oils, comma separated (`model,sae_10w30`).
-        #[arg(long)]
-        oil: Option<String>,
         /// Write one directory per point and sweep.csv here (one subdirectory per oil when
         /// several oils are swept).
         #[arg(long)]
@@ -103,20 +96,14 @@ enum Command {
         json: bool,
     },
     /// Virtual strip test (001 ch 6.5.2): motor the engine over a speed range in a sequence of
-    /// configurations, each removing parts, and assign friction to parts by subtraction.
+    /// configurations, each removing parts, and assign friction to parts by subtraction. Speeds and
+    /// oil temperatures default to the model's `strip:` section, else 600..2400 rpm by 200 rpm at
+    /// the operating point's oil temperature.
     Strip {
         #[command(flatten)]
         model: ModelArgs,
-        /// Speeds: `600rpm..2400rpm:200rpm` (the default), or a comma list.
-        #[arg(long)]
-        speed: Option<String>,
-        /// Oil temperatures: a comma list or range (default: the model's `strip.oil_temperatures`,
-        /// else its operating point).
-        #[arg(long = "oil-temperature")]
-        oil_temperature: Option<String>,
-        /// Oils: `model` (the model's own) and/or library oils, comma separated (`model,sae_10w30`).
-        #[arg(long)]
-        oil: Option<String>,
+        #[command(flatten)]
+        axes: AxesArgs,
         /// Measured strip-test data: CSV with `configuration,speed_rpm,fmep_bar` (or `torque_Nm`).
         #[arg(long)]
         measured: Option<PathBuf>,
@@ -257,6 +244,36 @@ struct BearingArgs {
     json: bool,
 }
 
+/// The axes a sweep or a strip test runs over. Unset axes take the model's own values: its
+/// operating point (`sweep`), its `strip:` section or else the teardown defaults (`strip`: speeds
+/// 600..2400 rpm in steps of 200 rpm).
+#[derive(Args)]
+struct AxesArgs {
+    /// Speeds: `600rpm..2400rpm:200rpm`, or a comma list `1000rpm,1500rpm`.
+    #[arg(long)]
+    speed: Option<String>,
+    /// Oil temperatures: `40degC..120degC:20degC` or a comma list.
+    #[arg(long = "oil-temperature")]
+    oil_temperature: Option<String>,
+    /// Oils: `model` (the model's own) and/or library oils, comma separated (`model,sae_10w30`).
+    #[arg(long)]
+    oil: Option<String>,
+}
+
+impl AxesArgs {
+    fn speeds(&self) -> Result<Option<Vec<f64>>> {
+        self.speed.as_deref().map(|s| quantity_list(s, Dimension::AngularVelocity, "speed")).transpose()
+    }
+
+    fn oil_temperatures(&self) -> Result<Option<Vec<f64>>> {
+        self.oil_temperature.as_deref().map(|t| quantity_list(t, Dimension::Temperature, "oil-temperature")).transpose()
+    }
+
+    fn oils(&self) -> Option<Vec<String>> {
+        self.oil.as_deref().map(|o| o.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect())
+    }
+}
+
 #[derive(Args)]
 struct PointArgs {
     /// Crankshaft speed (`1200rpm`); default: the model's operating point.
@@ -387,27 +404,18 @@ fn execute(cli: Cli) -> Result<ExitCode> {
                 }
             }
         }
-        Command::Sweep { model, speed, oil_temperature, load: loads, oil, out, json, report: report_file } => {
+        Command::Sweep { model, axes, load: loads, out, json, report: report_file } => {
             let source = model_source(&model);
             let options = load_options(&model);
             let m = load(&source, &options)?;
             let base = m.operating_point.to_runtime();
-            let speeds = match &speed {
-                Some(s) => quantity_list(s, Dimension::AngularVelocity, "speed")?,
-                None => vec![base.speed],
-            };
-            let temps = match &oil_temperature {
-                Some(t) => quantity_list(t, Dimension::Temperature, "oil-temperature")?,
-                None => vec![base.oil_temperature],
-            };
+            let speeds = axes.speeds()?.unwrap_or_else(|| vec![base.speed]);
+            let temps = axes.oil_temperatures()?.unwrap_or_else(|| vec![base.oil_temperature]);
             let loads: Vec<Option<f64>> = match &loads {
                 Some(l) => quantity_list(l, Dimension::Dimensionless, "load")?.into_iter().map(Some).collect(),
                 None => vec![None],
             };
-            let oils: Vec<String> = match &oil {
-                Some(o) => o.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect(),
-                None => vec!["model".to_string()],
-            };
+            let oils = axes.oils().unwrap_or_else(|| vec!["model".to_string()]);
             let mut models = Vec::new();
             for o in &oils {
                 let mut opts = options.clone();
@@ -554,19 +562,19 @@ fn execute(cli: Cli) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Strip { model, speed, oil_temperature, oil, measured, out, report_file, no_report, json } => {
+        Command::Strip { model, axes, measured, out, report_file, no_report, json } => {
             let source = model_source(&model);
             let options = load_options(&model);
             let full = load(&source, &options)?;
             let mut strip = study::strip::StripOptions::default();
-            if let Some(s) = &speed {
-                strip.speeds = quantity_list(s, Dimension::AngularVelocity, "speed")?;
+            if let Some(speeds) = axes.speeds()? {
+                strip.speeds = speeds;
             }
-            if let Some(t) = &oil_temperature {
-                strip.oil_temperatures = quantity_list(t, Dimension::Temperature, "oil-temperature")?;
+            if let Some(temps) = axes.oil_temperatures()? {
+                strip.oil_temperatures = temps;
             }
-            if let Some(o) = &oil {
-                strip.oils = o.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
+            if let Some(oils) = axes.oils() {
+                strip.oils = oils;
             }
             if let Some(path) = &measured {
                 let text = std::fs::read_to_string(path)

@@ -12,6 +12,7 @@
 
 use std::error::Error;
 
+use plotters::chart::MeshStyle;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -180,6 +181,33 @@ fn render(size: (u32, u32), draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -
     }
 }
 
+/// The chart frame every full-width plot shares: caption, margin and label areas (`y_label_area`
+/// px for the value labels on the left).
+fn chart_frame<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    title: &str,
+    y_label_area: u32,
+) -> ChartBuilder<'a, 'b, SVGBackend<'b>> {
+    let mut builder = ChartBuilder::on(area);
+    builder.caption(title, (FONT, 19)).margin(10).x_label_area_size(44).y_label_area_size(y_label_area);
+    builder
+}
+
+/// The mesh style every full-width plot shares: axis descriptions (empty: none), label fonts,
+/// faint minor grid lines. The caller adds formatters and what it disables, then draws.
+fn style_mesh<X: Ranged, Y: Ranged>(mesh: &mut MeshStyle<'_, '_, X, Y, SVGBackend<'_>>, x_label: &str, y_label: &str) {
+    if !x_label.is_empty() {
+        mesh.x_desc(x_label);
+    }
+    if !y_label.is_empty() {
+        mesh.y_desc(y_label);
+    }
+    mesh.label_style((FONT, 14))
+        .axis_desc_style((FONT, 15))
+        .light_line_style(RGBColor(242, 242, 242))
+        .max_light_lines(4);
+}
+
 /// A small SVG holding one line of text: what stands in for a plot that has nothing to show.
 pub fn message_svg(text: &str) -> String {
     let mut svg = String::new();
@@ -300,24 +328,13 @@ pub fn line_svg(title: &str, x_label: &str, y_label: &str, series: &[Series], x_
     let height = height_for_legend(HEIGHT, legend.len());
     render((WIDTH, height), |root| {
         let (plot, legend_area) = root.split_horizontally(WIDTH - LEGEND_WIDTH);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption(title, (FONT, 19))
-            .margin(10)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(axis(x0, x1, &ticks), y0..y1)?;
+        let mut chart = chart_frame(&plot, title, 70).build_cartesian_2d(axis(x0, x1, &ticks), y0..y1)?;
         let (xs, ys) = (x1 - x0, y1 - y0);
         let xf = |v: &f64| tick(*v, xs);
         let yf = |v: &f64| tick(*v, ys);
         let mut mesh = chart.configure_mesh();
-        mesh.x_desc(x_label)
-            .y_desc(y_label)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .light_line_style(RGBColor(242, 242, 242))
-            .max_light_lines(4);
+        style_mesh(&mut mesh, x_label, y_label);
+        mesh.x_label_formatter(&xf).y_label_formatter(&yf);
         if ticks.is_empty() {
             mesh.x_labels(10);
         }
@@ -391,26 +408,13 @@ pub fn stacked_area_svg(
     let height = height_for_legend(HEIGHT, legend.len());
     render((WIDTH, height), |root| {
         let (plot, legend_area) = root.split_horizontally(WIDTH - LEGEND_WIDTH);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption(title, (FONT, 19))
-            .margin(10)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(axis(x0, x1, x), y0..y1)?;
+        let mut chart = chart_frame(&plot, title, 70).build_cartesian_2d(axis(x0, x1, x), y0..y1)?;
         let (xs, ys) = (x1 - x0, y1 - y0);
         let xf = |v: &f64| tick(*v, xs);
         let yf = |v: &f64| tick(*v, ys);
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .light_line_style(RGBColor(242, 242, 242))
-            .max_light_lines(4)
-            .draw()?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, x_label, y_label);
+        mesh.x_label_formatter(&xf).y_label_formatter(&yf).draw()?;
         for (i, top) in tops.iter().enumerate().rev() {
             let c = colour(i);
             let pts: Vec<(f64, f64)> = x.iter().copied().zip(top.iter().copied()).collect();
@@ -455,11 +459,7 @@ pub fn bars_svg(title: &str, value_label: &str, bars: &[(String, f64)]) -> Strin
     let names: Vec<String> = bars.iter().map(|(s, _)| short(s, 32)).collect();
     let keys: Vec<f64> = (0..n).map(|i| i as f64).collect();
     render((WIDTH, height), |root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 19))
-            .margin(10)
-            .x_label_area_size(44)
-            .y_label_area_size(label_area)
+        let mut chart = chart_frame(root, title, label_area)
             .build_cartesian_2d(axis(v0, v1, &[]), axis(-0.6, n as f64 - 0.4, &keys))?;
         let span = v1 - v0;
         let xf = |v: &f64| tick(*v, span);
@@ -471,17 +471,9 @@ pub fn bars_svg(title: &str, value_label: &str, bars: &[(String, f64)]) -> Strin
                 String::new()
             }
         };
-        chart
-            .configure_mesh()
-            .x_desc(value_label)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .disable_y_mesh()
-            .light_line_style(RGBColor(242, 242, 242))
-            .max_light_lines(4)
-            .draw()?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, value_label, "");
+        mesh.x_label_formatter(&xf).y_label_formatter(&yf).disable_y_mesh().draw()?;
         for (k, (_, v)) in bars.iter().enumerate() {
             let yc = (n - 1 - k) as f64;
             let c = colour(0);
@@ -525,12 +517,7 @@ pub fn grouped_bars_svg(
     let height = height_for_legend(HEIGHT, legend.len());
     render((WIDTH, height), |root| {
         let (plot, legend_area) = root.split_horizontally(WIDTH - LEGEND_WIDTH);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption(title, (FONT, 19))
-            .margin(10)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(axis(-0.5, nc as f64 - 0.5, &keys), y0..y1)?;
+        let mut chart = chart_frame(&plot, title, 70).build_cartesian_2d(axis(-0.5, nc as f64 - 0.5, &keys), y0..y1)?;
         let ys = y1 - y0;
         let yf = |v: &f64| tick(*v, ys);
         let xf = |v: &f64| {
@@ -541,18 +528,9 @@ pub fn grouped_bars_svg(
                 String::new()
             }
         };
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .disable_x_mesh()
-            .light_line_style(RGBColor(242, 242, 242))
-            .max_light_lines(4)
-            .draw()?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, x_label, y_label);
+        mesh.x_label_formatter(&xf).y_label_formatter(&yf).disable_x_mesh().draw()?;
         let width = 0.8 / ng as f64;
         for (g, (_, values)) in groups.iter().enumerate() {
             let c = colour(g);
@@ -747,25 +725,13 @@ pub fn contour_svg(
     let bar_width = 120u32;
     render((WIDTH, HEIGHT + 40), |root| {
         let (plot, bar_area) = root.split_horizontally(WIDTH - bar_width);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption(title, (FONT, 19))
-            .margin(10)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(axis(x0, x1, x), axis(y0, y1, y))?;
+        let mut chart = chart_frame(&plot, title, 70).build_cartesian_2d(axis(x0, x1, x), axis(y0, y1, y))?;
         let (xs, ys) = (x1 - x0, y1 - y0);
         let xf = |v: &f64| tick(*v, xs);
         let yf = |v: &f64| tick(*v, ys);
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .disable_mesh()
-            .draw()?;
+        let mut mesh = chart.configure_mesh();
+        style_mesh(&mut mesh, x_label, y_label);
+        mesh.x_label_formatter(&xf).y_label_formatter(&yf).disable_mesh().draw()?;
         // Bands: each fine cell coloured by its centre value; runs of equal band along x merged
         // into one rectangle.
         for v in 0..fy.len() - 1 {
