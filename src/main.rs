@@ -762,7 +762,15 @@ fn execute(cli: Cli) -> Result<ExitCode> {
             if b.json {
                 println!("{}", serde_json::to_string_pretty(&r)?);
             } else {
-                println!("fidelity              {:?}", r.fidelity);
+                println!(
+                    "fidelity              {}{}",
+                    r.fidelity.name(),
+                    match (r.fidelity, jfo) {
+                        (bearing::CalcFidelity::Hd, true) => " (JFO cavitation)",
+                        (bearing::CalcFidelity::Hd, false) => " (Swift-Stieber cavitation)",
+                        _ => "",
+                    }
+                );
                 println!("eccentricity          {:.5}", r.eccentricity);
                 println!("attitude angle        {:.3} deg", r.attitude_deg);
                 println!("load                  {:.2} N", r.load_n);

@@ -31,6 +31,17 @@ pub enum CalcFidelity {
     Hd,
 }
 
+impl CalcFidelity {
+    /// The name used on the command line and in the JSON output (`qss`, `map`, `hd`).
+    pub fn name(self) -> &'static str {
+        match self {
+            CalcFidelity::Qss => "qss",
+            CalcFidelity::Map => "map",
+            CalcFidelity::Hd => "hd",
+        }
+    }
+}
+
 /// What is given: the eccentricity or the load.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Given {
