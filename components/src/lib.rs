@@ -14,6 +14,8 @@ pub mod block;
 pub mod blocks;
 pub mod physics;
 pub mod registry;
+#[cfg(test)]
+mod test_support;
 pub mod units;
 
 /// Call from a binary or test so the linker keeps every typetag registration of this crate.

@@ -11,6 +11,8 @@ pub mod crankshaft;
 pub mod cylinder;
 pub mod empirical_engine;
 pub mod journal_bearing;
+#[cfg(test)]
+mod journal_bearing_rotating_load;
 pub mod oil;
 pub mod oil_thermal;
 pub mod piston_skirt;

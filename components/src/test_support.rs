@@ -1,0 +1,151 @@
+//! Test support: build a block from its YAML spec and step it through time the way the simulator
+//! does (`src/sim/mod.rs`), so block tests exercise the same call sequence as a model run.
+//!
+//! One step of [`BlockStepper::step`]: every section's `compute` at the step start, the state
+//! derivatives there, then (Heun) a predictor to the step end, the derivatives at the predicted
+//! state and the trapezoidal corrector, and finally `end_step` with the step-start context, as
+//! in the simulator. Inputs are given in the block's input order, vectors as two numbers.
+
+use std::sync::Arc;
+
+use crate::block::{Block, BlockSpec, BuildContext, EngineMode, Inputs, OperatingPoint, Outputs, StepContext};
+use crate::physics::oil::{grade, Oil};
+
+/// An operating point at `speed` (rad/s), 90 degC oil, motored.
+pub(crate) fn operating_point(speed: f64) -> OperatingPoint {
+    OperatingPoint { speed, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 }
+}
+
+/// Build a block from its YAML with the library oil `oil_grade` available as the oil named `oil`.
+pub(crate) fn build_block(yaml: &str, oil_grade: &str, speed: f64) -> Box<dyn Block> {
+    let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
+    let oil = Arc::new(grade(oil_grade).expect("library oil"));
+    let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| oil.clone()) };
+    let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
+    let ctx = BuildContext {
+        block_name: "under_test",
+        operating_point: operating_point(speed),
+        strokes: 4,
+        oils: &oils,
+        read_data: &read,
+    };
+    spec.build(&ctx).expect("block builds")
+}
+
+/// Offsets of consecutive ports of the given widths.
+fn offsets(widths: impl Iterator<Item = usize>) -> Vec<usize> {
+    widths
+        .scan(0, |o, w| {
+            let here = *o;
+            *o += w;
+            Some(here)
+        })
+        .collect()
+}
+
+/// A block stepped through time with the simulator's call sequence (Heun).
+pub(crate) struct BlockStepper {
+    pub block: Box<dyn Block>,
+    /// The block's continuous states.
+    pub x: Vec<f64>,
+    input_offsets: Vec<usize>,
+    output_offsets: Vec<usize>,
+    outputs: Vec<f64>,
+    n_inputs: usize,
+    speed: f64,
+    step_angle: f64,
+    steps_per_cycle: usize,
+    steps_taken: usize,
+}
+
+impl BlockStepper {
+    /// `speed` is the crank speed (rad/s) the step times refer to, `step_angle` the crank-angle
+    /// step (rad); a cycle is 720 deg.
+    pub fn new(block: Box<dyn Block>, speed: f64, step_angle: f64) -> BlockStepper {
+        let iface = block.interface().clone();
+        let input_offsets = offsets(iface.inputs.iter().map(|p| p.quantity.width()));
+        let n_inputs = iface.inputs.iter().map(|p| p.quantity.width()).sum();
+        let output_offsets = offsets(iface.outputs.iter().map(|p| p.quantity.width()));
+        let n_outputs = iface.outputs.iter().map(|p| p.quantity.width()).sum();
+        let mut x = vec![0.0; iface.states.len()];
+        block.initial_states(&mut x);
+        let steps_per_cycle = (4.0 * std::f64::consts::PI / step_angle).round() as usize;
+        BlockStepper {
+            block,
+            x,
+            input_offsets,
+            output_offsets,
+            outputs: vec![f64::NAN; n_outputs],
+            n_inputs,
+            speed,
+            step_angle,
+            steps_per_cycle,
+            steps_taken: 0,
+        }
+    }
+
+    /// The context of step `k` since the start.
+    fn context(&self, k: usize) -> StepContext {
+        let cycle_angle = 4.0 * std::f64::consts::PI;
+        let h = self.step_angle / self.speed;
+        StepContext {
+            time: k as f64 * h,
+            crank_angle: ((k % self.steps_per_cycle) as f64 * self.step_angle) % cycle_angle,
+            cycle_angle,
+            step_angle: self.step_angle,
+            step_time: h,
+            cycle: k / self.steps_per_cycle,
+            step: k % self.steps_per_cycle,
+            operating_point: operating_point(self.speed),
+        }
+    }
+
+    /// Take one step with `start` the inputs at the step start and `end` at the step end (the
+    /// predictor's); returns the outputs computed at the step start.
+    pub fn step(&mut self, start: &[f64], end: &[f64]) -> &[f64] {
+        assert_eq!(start.len(), self.n_inputs, "inputs in port order, vectors as two numbers");
+        assert_eq!(end.len(), self.n_inputs);
+        let ctx = self.context(self.steps_taken);
+        let sections = self.block.interface().sections.len();
+        for s in 0..sections {
+            let mut out = Outputs::new(&mut self.outputs, &self.output_offsets);
+            self.block.compute(s, &ctx, &self.x, Inputs::new(start, &self.input_offsets), &mut out).expect("computes");
+        }
+        if !self.x.is_empty() {
+            let n = self.x.len();
+            let (mut dx1, mut dx2) = (vec![0.0; n], vec![0.0; n]);
+            self.block.derivatives(&ctx, &self.x, Inputs::new(start, &self.input_offsets), &mut dx1).expect("rates");
+            let h = ctx.step_time;
+            let x_pred: Vec<f64> = self.x.iter().zip(&dx1).map(|(x, d)| x + h * d).collect();
+            let ctx2 = StepContext {
+                time: ctx.time + h,
+                crank_angle: (ctx.crank_angle + ctx.step_angle) % ctx.cycle_angle,
+                ..ctx
+            };
+            self.block.derivatives(&ctx2, &x_pred, Inputs::new(end, &self.input_offsets), &mut dx2).expect("rates");
+            for i in 0..n {
+                self.x[i] += 0.5 * h * (dx1[i] + dx2[i]);
+            }
+        }
+        self.block.end_step(&ctx, &mut self.x, Inputs::new(start, &self.input_offsets)).expect("steps");
+        self.steps_taken += 1;
+        &self.outputs
+    }
+
+    /// Time of the next step's start, s.
+    pub fn time(&self) -> f64 {
+        self.context(self.steps_taken).time
+    }
+
+    /// Time step, s.
+    pub fn step_time(&self) -> f64 {
+        self.step_angle / self.speed
+    }
+
+    /// The output slot of port `name` (first component of a vector).
+    pub fn output(&self, name: &str) -> usize {
+        let iface = self.block.interface();
+        let i = iface.outputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("no output `{name}`"));
+        self.output_offsets[i]
+    }
+}
