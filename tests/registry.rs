@@ -39,6 +39,26 @@ fn every_registered_type_deserializes_and_builds_from_its_example() {
     }
 }
 
+/// Every parameter an example sets is a property of its type's schema (so editors offer it), and
+/// the printed form of every example starts with `type:`.
+#[test]
+fn every_example_parameter_is_in_its_schema() {
+    for bt in block_types() {
+        let schema = serde_json::to_value((bt.schema)(&mut schemars::SchemaGenerator::default())).unwrap();
+        let properties =
+            schema["properties"].as_object().unwrap_or_else(|| panic!("{}: schema has no properties", bt.tag));
+        let example: serde_yaml::Value = serde_yaml::from_str(bt.example).unwrap();
+        // `type` is the tag the model schema adds around each type's own schema.
+        for key in example.as_mapping().unwrap().keys().filter(|k| k.as_str() != Some("type")) {
+            let key = key.as_str().unwrap();
+            assert!(properties.contains_key(key), "{}: example parameter `{key}` is not in the schema", bt.tag);
+        }
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(bt.example).unwrap();
+        let printed = serde_yaml::to_string(&spec).unwrap();
+        assert!(printed.starts_with(&format!("type: {}", bt.tag)), "{}: printed form:\n{printed}", bt.tag);
+    }
+}
+
 #[test]
 fn the_schema_is_draft_07_and_covers_every_type() {
     let schema = tribograph::schema::model_schema().to_value();

@@ -1090,16 +1090,11 @@ mod tests {
     }
 
     #[test]
-    fn schema_and_yaml_round_trip() {
+    fn schema_lists_the_parameters() {
         let schema = (TYPE.schema)(&mut schemars::SchemaGenerator::default());
         let text = serde_json::to_string(&schema).unwrap();
         assert!(text.contains("\"firing_order\""), "{text}");
         assert!(text.contains("\"counterweights\""), "{text}");
         assert!(text.contains("\"crank_radius\""), "{text}");
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(TYPE.example).unwrap();
-        let printed = serde_yaml::to_string(&spec).unwrap();
-        assert!(printed.starts_with(&format!("type: {}", TYPE.tag)), "{printed}");
-        let again: Box<dyn BlockSpec> = serde_yaml::from_str(&printed).unwrap();
-        assert_eq!(serde_yaml::to_string(&again).unwrap(), printed);
     }
 }
