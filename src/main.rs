@@ -188,7 +188,8 @@ enum Command {
 
 #[derive(Args)]
 struct ModelArgs {
-    /// Model file (YAML). Without one, the embedded Volvo MD13 model.
+    /// Model file (YAML), or a library engine (`lib:engines/cmt_1600_diesel.yaml`). Without one,
+    /// the embedded Volvo MD13 model.
     model: Option<PathBuf>,
     /// Override a parameter: `--set 'main*.friction_coefficient=0.002'` (repeatable).
     #[arg(long = "set", value_name = "PATH=VALUE")]
@@ -300,9 +301,17 @@ fn main() -> ExitCode {
     }
 }
 
+/// The model file, `lib:engines/NAME.yaml` for a library engine (from `--library` if given, else
+/// the library built into the binary), or the embedded default.
 fn model_source(args: &ModelArgs) -> ModelSource {
     match &args.model {
-        Some(p) => ModelSource::File(p.clone()),
+        Some(p) => match p.to_str().and_then(|s| s.strip_prefix("lib:")) {
+            Some(rest) => match &args.library {
+                Some(dir) => ModelSource::File(dir.join(rest)),
+                None => ModelSource::Embedded(rest.to_string()),
+            },
+            None => ModelSource::File(p.clone()),
+        },
         None => ModelSource::Embedded(DEFAULT_MODEL.to_string()),
     }
 }
@@ -799,6 +808,18 @@ fn execute(cli: Cli) -> Result<ExitCode> {
                     println!("{:<18} {:<34} summary", "type", "fidelities");
                     for bt in registry::block_types() {
                         println!("{:<18} {:<34} {}", bt.tag, bt.fidelities.join(", "), bt.summary);
+                    }
+                    println!("\nlibrary engines (run one with `tribograph run lib:engines/NAME.yaml`):");
+                    if let Some(dir) = tribograph::model::EMBEDDED_LIBRARY.get_dir("engines") {
+                        let mut names: Vec<String> = dir
+                            .files()
+                            .filter_map(|f| f.path().file_name().and_then(|n| n.to_str()).map(str::to_string))
+                            .filter(|n| n.ends_with(".yaml"))
+                            .collect();
+                        names.sort();
+                        for n in names {
+                            println!("  lib:engines/{n}");
+                        }
                     }
                 }
                 Some(tag) => {

@@ -70,6 +70,20 @@ fn the_default_model_runs_without_arguments() {
     assert!((v["operating_point"]["oil_temperature_degC"].as_f64().unwrap() - 90.0).abs() < 1e-9);
 }
 
+/// Library engines run by name from the library built into the binary (no checkout needed), and
+/// `list` names them.
+#[test]
+fn library_engines_run_by_name() {
+    let (ok, stdout, stderr) = tribograph(&["check", "lib:engines/cmt_1600_diesel.yaml"]);
+    assert!(ok, "{stderr}{stdout}");
+    let (ok, stdout, _) = tribograph(&["list"]);
+    assert!(
+        ok && stdout.contains("lib:engines/cmt_1600_diesel.yaml") && stdout.contains("lib:engines/volvo_md13.yaml")
+    );
+    let (ok, _, stderr) = tribograph(&["check", "lib:engines/no_such_engine.yaml"]);
+    assert!(!ok && stderr.contains("no_such_engine.yaml") && stderr.contains("library"), "{stderr}");
+}
+
 #[test]
 fn sweep_writes_one_row_per_point() {
     let dir = tempfile::tempdir().unwrap();

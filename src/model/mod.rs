@@ -19,7 +19,7 @@ use tribograph_components::block::{Block, BuildContext, BuildError, FrictionGrou
 use tribograph_components::physics::oil::Oil;
 
 pub use error::ModelError;
-pub use load::{load, LoadOptions, ModelEdit, ModelSource, DEFAULT_MODEL};
+pub use load::{load, LoadOptions, ModelEdit, ModelSource, DEFAULT_MODEL, EMBEDDED_LIBRARY};
 use node::{FileDir, Node, SourceFile};
 use sections::{EngineSpec, OperatingPointSpec, SimulationSpec};
 
