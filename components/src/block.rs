@@ -694,6 +694,35 @@ pub enum OutputPhase {
         /// Delay, rad.
         delay: f64,
     },
+    /// The crank angle of the cycle, in `[0, cycle)` (the crankshaft's `angle`): an angle turning
+    /// at 1 rad per rad of crank angle.
+    CrankAngle,
+    /// `ratio * input + constant` modulo `period`, where `input` (an input index the computing
+    /// section reads) is itself an angle turning with the crank: a camshaft's cam angle. An angle
+    /// output lets a block that declares its own phase on it ([`Block::own_phase`]) be slaved.
+    ScaledAngle {
+        /// The input index of the angle scaled.
+        input: usize,
+        /// Output angle per input angle.
+        ratio: f64,
+        /// The modulus of the output, rad.
+        period: f64,
+    },
+}
+
+/// The phase of a block's own periodic behaviour (master/slave phasing): the block computes with
+/// `inputs[input] - shift` only, `period`-periodically (a cam lobe on the cam angle), so it is the
+/// same computation as its copy with the phase parameter at 0, fed the angle shifted by `-shift`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OwnPhase {
+    /// The spec parameter holding the phase (left out when blocks are compared).
+    pub parameter: &'static str,
+    /// The angle input the phase applies to.
+    pub input: usize,
+    /// The phase, rad of that input.
+    pub shift: f64,
+    /// The period of the block's behaviour in that input, rad.
+    pub period: f64,
 }
 
 /// The runtime side of a block. Built from a spec, driven by the simulator. No serde here.
@@ -763,6 +792,12 @@ pub trait Block: Send + Sync {
     /// worth it (ring packs, skirts) whose outputs depend on the cycle only through their inputs.
     fn phase_shiftable(&self) -> bool {
         false
+    }
+
+    /// The phase of the block's own periodic behaviour, for a [`Block::phase_shiftable`] block
+    /// whose copies differ in a phase parameter (a valve train's lobe phase). None: no own phase.
+    fn own_phase(&self) -> Option<OwnPhase> {
+        None
     }
 }
 

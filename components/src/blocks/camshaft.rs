@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::block::{
     require_positive, require_range, show, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup,
-    Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    Inputs, Interface, OutputPhase, Outputs, PortDef, PortTable, Quantity, StepContext,
 };
 use crate::blocks::crankshaft::lever_split;
 use crate::registry::BlockType;
@@ -260,6 +260,16 @@ struct Camshaft {
 impl Block for Camshaft {
     fn interface(&self) -> &Interface {
         &self.interface
+    }
+
+    /// For master/slave phasing: the cam angle is the crank angle scaled by the drive ratio
+    /// (modulo a revolution), the cam speed is constant as the crankshaft's prescribed speed is.
+    fn output_phases(&self) -> Vec<OutputPhase> {
+        let mut phases = vec![OutputPhase::Derived; self.interface.outputs.len()];
+        phases[self.out_cam_angle] =
+            OutputPhase::ScaledAngle { input: self.in_crank_angle, ratio: self.ratio, period: 2.0 * PI };
+        phases[self.out_cam_speed] = OutputPhase::Invariant;
+        phases
     }
 
     fn default_group(&self) -> Option<FrictionGroup> {

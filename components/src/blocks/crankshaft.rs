@@ -678,10 +678,11 @@ impl Block for Crankshaft {
     }
 
     /// The throw angles are one sawtooth delayed by each cylinder's firing offset; the
-    /// prescribed speed is constant.
+    /// prescribed speed is constant; the angle is the crank angle.
     fn output_phases(&self) -> Vec<OutputPhase> {
         let mut phases = vec![OutputPhase::Derived; self.interface.outputs.len()];
         phases[self.out_speed] = OutputPhase::Invariant;
+        phases[self.out_angle] = OutputPhase::CrankAngle;
         for (k, &o) in self.out_throw_angle.iter().enumerate() {
             phases[o] = OutputPhase::Delayed { family: 0, delay: self.offsets[k] };
         }

@@ -18,7 +18,9 @@
 //! The valve is held by the train over the whole revolution (zero lash: the cam carries the
 //! spring preload on the base circle; the valve seat carries nothing). The gas force on the
 //! valve head, `(cylinder_pressure - port_pressure) valve_head_area`, acts only while the valve
-//! is open (lift > 0) and pushes it closed; leave `cylinder_pressure` open for no gas force.
+//! is open (lift above 1e-9 of the maximum lift, so that a lift sample at the exact start of
+//! the lift counts as closed whichever way its angle rounds) and pushes it closed; leave
+//! `cylinder_pressure` open for no gas force.
 //!
 //! # Contact
 //!
@@ -70,15 +72,16 @@ use serde::{Deserialize, Serialize};
 
 use crate::block::{
     require_non_negative, require_positive, require_range, show, Block, BlockError, BlockSpec, BlockWarning,
-    BuildContext, BuildError, FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    BuildContext, BuildError, FrictionGroup, Inputs, Interface, Outputs, OwnPhase, PortDef, PortTable, Quantity,
+    StepContext,
 };
 use crate::physics::cam::{
     spring_force, CamLift, CamProfile, ContactGeometry, FollowerFace, FollowerGeometry, PeriodicCubicSpline,
     PolynomialLift, ValveTrainMasses,
 };
 use crate::physics::contact::{
-    penalty_contact_force, stick_slip_friction_coefficient, ContactVelocities, GreenwoodTripp, LineContactState,
-    LubricatedLineContact,
+    penalty_contact_force, stick_slip_friction_coefficient, ContactLubricant, ContactVelocities, GreenwoodTripp,
+    LineContactState, LubricatedLineContact,
 };
 use crate::physics::oil::Oil;
 use crate::physics::piston_friction::regularised_sign;
@@ -885,11 +888,13 @@ impl BlockSpec for ValveTrainSpec {
             entrainment_velocity: out("entrainment_velocity"),
             cam_load: out("cam_load"),
         };
+        let lubricant = contact.lubricant(f64::NAN, oil.pressure_viscosity);
         Ok(Box::new(ValveTrain {
             profile,
             geometry,
             ratio,
             lobe_phase: self.lobe_phase.si(),
+            open_lift: OPEN_LIFT_FRACTION * ratio * max_lift,
             follower_axis: self.follower_axis_angle.si().sin_cos(),
             mass_at_cam,
             preload,
@@ -913,6 +918,7 @@ impl BlockSpec for ValveTrainSpec {
             warnings: Vec::new(),
             step_starts: [(f64::NAN, [0.0; 2]); 2],
             initialised: false,
+            lubricant: (f64::NAN, lubricant),
         }))
     }
 
@@ -920,6 +926,14 @@ impl BlockSpec for ValveTrainSpec {
         Some(&self.oil)
     }
 }
+
+/// Fraction of the maximum valve lift below which the valve counts as closed. A lift sampled at
+/// the exact start or end of the lift (a grid point) is zero or a rounding residue of it (a 3-4-5
+/// polynomial 1e-16 rad into its rise lifts 1e-47 m): the threshold keeps that sample closed
+/// whichever way the lobe angle rounds, so that trains at different lobe phases, whose angles
+/// round differently, give the same gas force (master/slave phasing), while it moves the opening
+/// of a 3-4-5 lift by 5e-4 of its rise (a few hundredths of a degree of cam angle).
+const OPEN_LIFT_FRACTION: f64 = 1e-9;
 
 /// Output indices, looked up once at build.
 #[derive(Clone, Copy, Debug)]
@@ -984,6 +998,8 @@ struct ValveTrain {
     geometry: FollowerGeometry,
     ratio: f64,
     lobe_phase: f64,
+    /// Valve lift (m) above which the valve is open (the gas force acts): 1e-9 of the maximum.
+    open_lift: f64,
     /// `(sin, cos)` of the follower axis angle.
     follower_axis: (f64, f64),
     mass_at_cam: f64,
@@ -1008,15 +1024,33 @@ struct ValveTrain {
     /// `(time, state)` of the last two evaluations, to find the state at the start of a step.
     step_starts: [(f64, [f64; 2]); 2],
     initialised: bool,
+    /// The oil's contact constants at the oil temperature (K) of the last step.
+    lubricant: (f64, ContactLubricant),
 }
 
 impl ValveTrain {
-    fn operating(&self, ctx: &StepContext, inputs: Inputs<'_>) -> Operating {
-        Operating {
+    /// The operating inputs of a step; keeps the oil's contact constants at its temperature.
+    fn operating(&mut self, ctx: &StepContext, inputs: Inputs<'_>) -> Operating {
+        let op = Operating {
             cam_angle: inputs.get(self.in_cam_angle),
             cam_speed: inputs.get(self.in_cam_speed),
             oil_temperature: inputs.get_or(self.in_oil_temperature, ctx.operating_point.oil_temperature),
             cylinder_pressure: inputs.get(self.in_cylinder_pressure),
+        };
+        if op.oil_temperature.to_bits() != self.lubricant.0.to_bits() {
+            let viscosity = self.oil.viscosity(op.oil_temperature);
+            self.lubricant = (op.oil_temperature, self.contact.lubricant(viscosity, self.oil.pressure_viscosity));
+        }
+        op
+    }
+
+    /// The oil's contact constants (viscosity, Moes material group, Roelands index) at
+    /// `temperature` (K): the kept ones when the temperature is the last step's.
+    fn lubricant_at(&self, temperature: f64) -> ContactLubricant {
+        if temperature.to_bits() == self.lubricant.0.to_bits() {
+            self.lubricant.1
+        } else {
+            self.contact.lubricant(self.oil.viscosity(temperature), self.oil.pressure_viscosity)
         }
     }
 
@@ -1030,7 +1064,9 @@ impl ValveTrain {
     }
 
     /// Tangential force for the normal force `normal`; `translation` is the tangential velocity
-    /// of the translating follower (m/s).
+    /// of the translating follower (m/s). A roller's traction does not depend on the film: its
+    /// contact state is computed only `with_state` (else left unloaded).
+    #[allow(clippy::too_many_arguments)]
     fn tangential(
         &self,
         normal: f64,
@@ -1038,9 +1074,14 @@ impl ValveTrain {
         velocities: ContactVelocities,
         cam_surface: f64,
         translation: f64,
-        viscosity: f64,
+        lubricant: &ContactLubricant,
+        with_state: bool,
     ) -> Tangential {
-        let state = self.contact.state(normal, g.reduced_radius, viscosity, self.oil.pressure_viscosity, velocities);
+        let state = if self.roller.is_none() || with_state || normal <= 0.0 {
+            self.contact.state_with(lubricant, normal, g.reduced_radius, velocities)
+        } else {
+            self.contact.state_with(lubricant, 0.0, g.reduced_radius, velocities)
+        };
         if normal <= 0.0 {
             return Tangential { force: 0.0, dissipation: 0.0, state };
         }
@@ -1085,7 +1126,8 @@ impl ValveTrain {
         let (lift, g) = self.geometry_at(phi)?;
         let omega = op.cam_speed;
         let i = self.ratio;
-        let viscosity = self.oil.viscosity(op.oil_temperature);
+        let lubricant = self.lubricant_at(op.oil_temperature);
+        let viscosity = lubricant.viscosity;
         if !(viscosity > 0.0 && viscosity.is_finite()) {
             return Err(BlockError::new(format!(
                 "oil viscosity {viscosity} Pa.s at {} K: outside the oil's Vogel range",
@@ -1100,7 +1142,7 @@ impl ValveTrain {
         let (valve_lift, valve_velocity) = (i * follower_lift, i * follower_velocity);
         // Loads on the valve along its opening direction.
         let gas = match self.gas {
-            Some(gas) if valve_lift > 0.0 && op.cylinder_pressure.is_finite() => {
+            Some(gas) if valve_lift > self.open_lift && op.cylinder_pressure.is_finite() => {
                 (op.cylinder_pressure - gas.port_pressure) * gas.area
             }
             _ => 0.0,
@@ -1128,7 +1170,7 @@ impl ValveTrain {
                     penetration * ny,
                     rate * ny,
                 );
-                let tangential = self.tangential(normal, &g, velocities, cam_surface, translation, viscosity);
+                let tangential = self.tangential(normal, &g, velocities, cam_surface, translation, &lubricant, true);
                 let bore = self.bore_force(normal * nx + tangential.force * tx, follower_velocity, viscosity);
                 let axial = normal * ny + tangential.force * ty;
                 let acceleration = (axial - i * valve_load - bore) / self.mass_at_cam;
@@ -1138,11 +1180,16 @@ impl ValveTrain {
                 let acceleration = lift.acceleration * omega * omega;
                 let required = self.mass_at_cam * acceleration + i * valve_load;
                 let mut normal = required / ny;
-                let mut tangential = self.tangential(0.0, &g, velocities, cam_surface, translation, viscosity);
+                let tangential_at =
+                    |normal: f64| self.tangential(normal, &g, velocities, cam_surface, translation, &lubricant, false);
+                // The normal force of the last tangential evaluation, whose film state is reported.
+                let mut evaluated = 0.0;
+                let mut tangential = tangential_at(0.0);
                 let mut bore = self.bore_force(0.0, follower_velocity, viscosity);
                 if required > 0.0 {
                     for _ in 0..50 {
-                        tangential = self.tangential(normal, &g, velocities, cam_surface, translation, viscosity);
+                        evaluated = normal;
+                        tangential = tangential_at(normal);
                         bore = self.bore_force(normal * nx + tangential.force * tx, follower_velocity, viscosity);
                         let next = (required + bore - tangential.force * ty) / ny;
                         let change = (next - normal).abs();
@@ -1154,9 +1201,13 @@ impl ValveTrain {
                 }
                 if normal <= 0.0 {
                     // Contact lost: no friction at the contact; report the required force.
-                    tangential = self.tangential(0.0, &g, velocities, cam_surface, translation, viscosity);
+                    evaluated = 0.0;
+                    tangential = tangential_at(0.0);
                     bore = self.bore_force(0.0, follower_velocity, viscosity);
                     normal = (required + bore) / ny;
+                }
+                if self.roller.is_some() && evaluated > 0.0 {
+                    tangential.state = self.contact.state_with(&lubricant, evaluated, g.reduced_radius, velocities);
                 }
                 (normal, tangential, bore, 0.0, i * acceleration)
             }
@@ -1318,7 +1369,8 @@ impl Block for ValveTrain {
         dx: &mut [f64],
     ) -> Result<(), BlockError> {
         if self.penalty.is_some() {
-            let e = self.evaluate(self.operating(ctx, inputs), Some([x[0], x[1]]))?;
+            let op = self.operating(ctx, inputs);
+            let e = self.evaluate(op, Some([x[0], x[1]]))?;
             dx[0] = e.valve_velocity;
             dx[1] = e.valve_acceleration;
         }
@@ -1348,6 +1400,18 @@ impl Block for ValveTrain {
 
     fn take_warnings(&mut self) -> Vec<BlockWarning> {
         std::mem::take(&mut self.warnings)
+    }
+
+    /// The train depends on the cycle only through its inputs (the penalty states follow them).
+    fn phase_shiftable(&self) -> bool {
+        true
+    }
+
+    /// The train sees the cam only through the lobe angle `cam_angle - lobe_phase`, and the
+    /// lobe repeats every revolution: trains equal but for their lobe phase are one train at
+    /// two cam angles (master/slave phasing).
+    fn own_phase(&self) -> Option<OwnPhase> {
+        Some(OwnPhase { parameter: "lobe_phase", input: self.in_cam_angle, shift: self.lobe_phase, period: 2.0 * PI })
     }
 }
 

@@ -180,12 +180,57 @@ pub fn moes_asymptotes(m: f64, l: f64) -> MoesAsymptotes {
 /// Dimensionless central film `H = (h_c/R) U^-1/2` of the Moes formula (002 eq 23, form in the
 /// module documentation) at `M > 0`, `L >= 0`.
 pub fn moes_dimensionless_film(m: f64, l: f64) -> f64 {
-    let a = moes_asymptotes(m, l);
-    let s = (7.0 + 8.0 * (-2.0 * a.elastic_isoviscous / a.rigid_isoviscous).exp()) / 5.0;
-    let isoviscous = (a.rigid_isoviscous.powf(7.0 / 3.0) + a.elastic_isoviscous.powf(7.0 / 3.0)).powf(3.0 / 7.0);
+    moes_ln_dimensionless_film(m.ln(), l.ln()).exp()
+}
+
+/// `ln(a + b)` from `ln a` and `ln b` (either may be `-inf`).
+fn ln_add(ln_a: f64, ln_b: f64) -> f64 {
+    let (hi, lo) = if ln_a >= ln_b { (ln_a, ln_b) } else { (ln_b, ln_a) };
+    if lo == f64::NEG_INFINITY {
+        return hi;
+    }
+    hi + (lo - hi).exp().ln_1p()
+}
+
+/// `ln H` of the Moes formula (002 eq 23) from `ln M` and `ln L` (`ln L = -inf` at `L = 0`):
+/// the same formula as [`moes_dimensionless_film`] with every power of `M` and `L` taken as
+/// `exp(a ln M + b ln L)` and the sums of powers as `ln(e^x + e^y)`, so that one step costs
+/// 2 logarithms and 8 exponentials instead of 15 powers.
+pub fn moes_ln_dimensionless_film(ln_m: f64, ln_l: f64) -> f64 {
+    // ln of the asymptotes (moes_asymptotes).
+    let ln_rigid_isoviscous = 3f64.ln() - ln_m;
+    let ln_elastic_isoviscous = 2.621f64.ln() - 0.2 * ln_m;
+    let s = (7.0 + 8.0 * (-2.0 * (ln_elastic_isoviscous - ln_rigid_isoviscous).exp()).exp()) / 5.0;
+    let ln_isoviscous = 3.0 / 7.0 * ln_add(7.0 / 3.0 * ln_rigid_isoviscous, 7.0 / 3.0 * ln_elastic_isoviscous);
     // At L = 0 both piezoviscous asymptotes vanish: 0^(-7/2) = inf, inf^(-2/7) = 0.
-    let piezoviscous = (a.rigid_piezoviscous.powf(-3.5) + a.elastic_piezoviscous.powf(-3.5)).powf(-2.0 / 7.0);
-    (isoviscous.powf(s) + piezoviscous.powf(s)).powf(1.0 / s)
+    let ln_piezoviscous = if ln_l == f64::NEG_INFINITY {
+        f64::NEG_INFINITY
+    } else {
+        let ln_rigid_piezoviscous = 1.287f64.ln() + 2.0 / 3.0 * ln_l;
+        let ln_elastic_piezoviscous = 1.311f64.ln() - 0.125 * ln_m + 0.75 * ln_l;
+        -2.0 / 7.0 * ln_add(-3.5 * ln_rigid_piezoviscous, -3.5 * ln_elastic_piezoviscous)
+    };
+    ln_add(s * ln_isoviscous, s * ln_piezoviscous) / s
+}
+
+/// Moes central film (m) from `ln G = ln(alpha E')` (the material group, a constant of the
+/// contact and the oil) and the load, geometry and speed of the step; the inputs are the ones
+/// of [`moes_central_film_thickness`] and already checked positive.
+fn moes_film_from_ln_material(
+    ln_material: f64,
+    load_per_length: f64,
+    reduced_radius: f64,
+    reduced_modulus: f64,
+    viscosity: f64,
+    sum_velocity: f64,
+) -> f64 {
+    let modulus_radius = reduced_modulus * reduced_radius;
+    // ln U, ln W; ln M = ln W - ln U / 2, ln L = ln G + ln U / 4 (moes_groups).
+    let ln_speed = (viscosity * sum_velocity / modulus_radius).ln();
+    let ln_load = (load_per_length / modulus_radius).ln();
+    let ln_film = moes_ln_dimensionless_film(ln_load - 0.5 * ln_speed, ln_material + 0.25 * ln_speed);
+    // h_c = H R U^1/2.
+    (ln_film + 0.5 * ln_speed).exp() * reduced_radius
 }
 
 /// Central film thickness `h_c` (m) of a lubricated line contact by Moes (002 eq 23). Zero
@@ -204,8 +249,8 @@ pub fn moes_central_film_thickness(
     if load_per_length <= 0.0 {
         return f64::INFINITY;
     }
-    let g = moes_groups(load_per_length, reduced_radius, reduced_modulus, viscosity, pressure_viscosity, sum_velocity);
-    moes_dimensionless_film(g.m, g.l) * reduced_radius * g.speed.sqrt()
+    let ln_material = (pressure_viscosity * reduced_modulus).ln();
+    moes_film_from_ln_material(ln_material, load_per_length, reduced_radius, reduced_modulus, viscosity, sum_velocity)
 }
 
 /// Roelands viscosity from the Barus coefficient `alpha` instead of `Z`.
@@ -400,6 +445,20 @@ pub struct LubricatedLineContact {
     pub limiting_shear_slope: f64,
 }
 
+/// The oil's constants of a [`LubricatedLineContact`] at one temperature: computed once per
+/// viscosity (at build or when the oil temperature changes), not per step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactLubricant {
+    /// Viscosity `mu0` at ambient pressure, Pa.s.
+    pub viscosity: f64,
+    /// Barus pressure-viscosity coefficient `alpha`, 1/Pa.
+    pub pressure_viscosity: f64,
+    /// `ln G = ln(alpha E')` of the Moes formula (`-inf` for `alpha = 0`).
+    ln_material: f64,
+    /// Roelands index `Z` (002 eq 21).
+    roelands_index: f64,
+}
+
 /// The state of a lubricated line contact under a load.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LineContactState {
@@ -434,6 +493,29 @@ impl LubricatedLineContact {
         pressure_viscosity: f64,
         velocities: ContactVelocities,
     ) -> LineContactState {
+        self.state_with(&self.lubricant(viscosity, pressure_viscosity), load, reduced_radius, velocities)
+    }
+
+    /// The oil's constants for [`LubricatedLineContact::state_with`] at viscosity `mu0` (Pa.s)
+    /// and pressure-viscosity coefficient `alpha` (1/Pa).
+    pub fn lubricant(&self, viscosity: f64, pressure_viscosity: f64) -> ContactLubricant {
+        ContactLubricant {
+            viscosity,
+            pressure_viscosity,
+            ln_material: (pressure_viscosity * self.reduced_modulus).ln(),
+            roelands_index: roelands_index(viscosity, pressure_viscosity),
+        }
+    }
+
+    /// [`LubricatedLineContact::state`] with the oil's constants computed beforehand.
+    pub fn state_with(
+        &self,
+        lubricant: &ContactLubricant,
+        load: f64,
+        reduced_radius: f64,
+        velocities: ContactVelocities,
+    ) -> LineContactState {
+        let viscosity = lubricant.viscosity;
         if load <= 0.0 {
             return LineContactState {
                 hertz: hertz_line(0.0, reduced_radius, self.reduced_modulus),
@@ -449,14 +531,20 @@ impl LubricatedLineContact {
         let load_per_length = load / self.width;
         let hertz = hertz_line(load_per_length, reduced_radius, self.reduced_modulus);
         let area = 2.0 * hertz.half_width * self.width;
-        let film_thickness = moes_central_film_thickness(
-            load_per_length,
-            reduced_radius,
-            self.reduced_modulus,
-            viscosity,
-            pressure_viscosity,
-            2.0 * velocities.entrainment.abs(),
-        );
+        let sum_velocity = 2.0 * velocities.entrainment.abs();
+        // moes_central_film_thickness with ln G of the lubricant.
+        let film_thickness = if sum_velocity <= 0.0 || viscosity <= 0.0 {
+            0.0
+        } else {
+            moes_film_from_ln_material(
+                lubricant.ln_material,
+                load_per_length,
+                reduced_radius,
+                self.reduced_modulus,
+                viscosity,
+                sum_velocity,
+            )
+        };
         let film_ratio = film_thickness / self.roughness;
         let asperity_load = (self.asperities.asperity_pressure(film_ratio, self.reduced_modulus) * area).min(load);
         let asperity_area = (self.asperities.asperity_area_fraction(film_ratio) * area).min(area);
@@ -465,7 +553,7 @@ impl LubricatedLineContact {
         let fluid_area = area - asperity_area;
         let viscous_force = if fluid_area > 0.0 && load > asperity_load {
             let fluid_pressure = (load - asperity_load) / fluid_area;
-            let mu = roelands_viscosity_from_alpha(viscosity, pressure_viscosity, fluid_pressure);
+            let mu = roelands_viscosity(viscosity, lubricant.roelands_index, fluid_pressure);
             let limit = limiting_shear_stress(self.eyring_stress, self.limiting_shear_slope, fluid_pressure);
             viscous_shear_stress(mu, velocities.sliding, film_thickness, self.eyring_stress, limit).abs() * fluid_area
         } else {
@@ -614,6 +702,36 @@ mod tests {
                 assert!(h < last, "M = {m}, L = {l}");
                 last = h;
             }
+        }
+    }
+
+    /// The Moes formula written with powers, as in the module documentation.
+    fn moes_film_by_powers(m: f64, l: f64) -> f64 {
+        let a = moes_asymptotes(m, l);
+        let s = (7.0 + 8.0 * (-2.0 * a.elastic_isoviscous / a.rigid_isoviscous).exp()) / 5.0;
+        let isoviscous = (a.rigid_isoviscous.powf(7.0 / 3.0) + a.elastic_isoviscous.powf(7.0 / 3.0)).powf(3.0 / 7.0);
+        let piezoviscous = (a.rigid_piezoviscous.powf(-3.5) + a.elastic_piezoviscous.powf(-3.5)).powf(-2.0 / 7.0);
+        (isoviscous.powf(s) + piezoviscous.powf(s)).powf(1.0 / s)
+    }
+
+    #[test]
+    fn moes_in_logarithms_equals_the_formula_in_powers() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=40 {
+            let m = 10f64.powf(-3.0 + 0.2 * i as f64);
+            for l in [0.0, 1e-3, 0.1, 1.0, 3.0, 7.5, 10.0, 20.0, 50.0] {
+                let by_logs = moes_dimensionless_film(m, l);
+                let by_powers = moes_film_by_powers(m, l);
+                worst = worst.max(rel(by_logs, by_powers));
+            }
+        }
+        assert!(worst < 1e-12, "worst relative difference {worst:e}");
+        // The film thickness through the groups, and the contact with its lubricant hoisted.
+        let e = steel();
+        for (w, r, eta, alpha, u) in [(1e5, 0.01, 0.01, 2.2e-8, 4.0), (3e5, 0.005, 0.004, 1.8e-8, 0.3)] {
+            let g = moes_groups(w, r, e, eta, alpha, u);
+            let by_powers = moes_film_by_powers(g.m, g.l) * r * g.speed.sqrt();
+            assert!(rel(moes_central_film_thickness(w, r, e, eta, alpha, u), by_powers) < 1e-12);
         }
     }
 
