@@ -280,14 +280,71 @@ fn master_slave_matches_the_full_solve_on_the_md13() {
     }
     let slaves = &phased.summary.master_slave;
     assert!(full.summary.master_slave.is_empty());
-    // Every block of cylinders 2..6 is a slave of cylinder 1's.
-    assert_eq!(slaves.len(), 5 * 6, "{slaves:?}");
+    // Every block of cylinders 2..6 is a slave of cylinder 1's, and so are their valve trains.
+    assert_eq!(slaves.len(), 5 * 6 + 5 * 2, "{slaves:?}");
     let rings5 = &slaves["cyl5/rings"];
     assert_eq!(rings5.master, "cyl1/rings");
     // Firing order 1-5-3-6-2-4, even firing every 120 deg: cylinder 5 fires 120 deg after 1.
     assert!((rings5.delay_deg - 120.0).abs() < 1e-9, "{}", rings5.delay_deg);
     assert!((slaves["cyl4/rod"].delay_deg - 600.0).abs() < 1e-9);
     assert_eq!(phased.summary.cycles, full.summary.cycles);
+}
+
+/// The twelve MD13 valve trains differ only in their lobe phases (and the exhaust trains in the
+/// cylinder whose pressure they read): each is a slave of cylinder 1's train of its kind, delayed
+/// by its lobe phase difference in crank angle (twice the cam angle), and reproduces the full
+/// solve: its friction, and the cam loads it hands the camshaft bearings, step by step.
+#[test]
+fn valve_trains_are_slaved_by_their_lobe_phases_and_match_the_full_solve() {
+    let phased = md13(&[]);
+    let full = md13(&["simulation.master_slave=false"]);
+    let slaves = &phased.summary.master_slave;
+    // Lobe phases of the model (cam deg); cylinder k's trains follow valves1's.
+    let intake = [230.0, 110.0, 350.0, 170.0, 290.0, 50.0];
+    let exhaust = [125.0, 5.0, 245.0, 65.0, 185.0, 305.0];
+    for k in 2..=6 {
+        for (kind, phases) in [("intake", &intake), ("exhaust", &exhaust)] {
+            let name = format!("valves{k}/{kind}");
+            let slave = slaves.get(&name).unwrap_or_else(|| panic!("{name} is not a slave: {slaves:?}"));
+            assert_eq!(slave.master, format!("valves1/{kind}"));
+            let delay = (2.0 * (phases[k - 1] - phases[0]) as f64).rem_euclid(720.0);
+            assert!((slave.delay_deg - delay).abs() < 1e-9, "{name}: {} vs {delay}", slave.delay_deg);
+        }
+    }
+    for k in 1..=6 {
+        for kind in ["intake", "exhaust"] {
+            let name = format!("valves{k}/{kind}");
+            let (p, q) = (full.summary.friction_power_w.blocks[&name], phased.summary.friction_power_w.blocks[&name]);
+            assert!((p - q).abs() <= 1e-9 * p.abs(), "{name}: {q} W phased vs {p} W full");
+            for port in ["friction_power", "cam_torque", "cam_load.x", "cam_load.y"] {
+                let column = format!("{name}.{port}");
+                let (a, b) = (phased.trace(&column).unwrap(), full.trace(&column).unwrap());
+                let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (r, (x, y)) in a.iter().zip(&b).enumerate() {
+                    assert!((x - y).abs() <= 1e-9 * scale, "{column} at row {r}: {x} phased vs {y} full");
+                }
+            }
+        }
+    }
+    // The camshaft bearings are loaded by the slaves' delayed cam loads.
+    for j in 1..=7 {
+        let name = format!("cam_bearing{j}");
+        let (p, q) = (full.summary.friction_power_w.blocks[&name], phased.summary.friction_power_w.blocks[&name]);
+        assert!((p - q).abs() <= 1e-9 * p.abs(), "{name}: {q} W phased vs {p} W full");
+        for axis in ["x", "y"] {
+            let column = format!("cam.bearing_load[{j}].{axis}");
+            let (a, b) = (phased.trace(&column).unwrap(), full.trace(&column).unwrap());
+            let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(scale > 100.0, "{column} carries the cam loads");
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() <= 1e-9 * scale, "{column}: {x} phased vs {y} full");
+            }
+        }
+    }
+    // A train whose lobe is not a phase-shifted copy (another lift) is solved in full.
+    let r = md13(&["valves3/intake.lift_polynomial.lift=13mm"]);
+    assert!(!r.summary.master_slave.contains_key("valves3/intake"));
+    assert!(r.summary.master_slave.contains_key("valves4/intake"));
 }
 
 #[test]
