@@ -1657,6 +1657,34 @@ mod tests {
         assert!(out["friction_force"] / out["contact_force"] < 0.1 * f["friction_force"] / f["contact_force"]);
     }
 
+    /// A spline through zero lifts on the base circle leaves rounding residues (1e-80 m) there:
+    /// the valve is closed all the same, the seat carries the cylinder pressure, not the cam.
+    #[test]
+    fn a_table_lift_on_its_base_circle_carries_no_gas_force() {
+        let p = PolynomialLift::new(6e-3, 75f64.to_radians(), 0.0, 75f64.to_radians()).unwrap();
+        let rows: Vec<String> = (0..=360)
+            .map(|d| format!("[{} deg, {} mm]", d as f64 - 180.0, p.eval((d as f64 - 180.0).to_radians()).lift * 1e3))
+            .collect();
+        let yaml = FLAT.replace("lift_polynomial: {lift: 6 mm, rise_angle: 75 deg}\n", "")
+            + &format!("lift_table: [{}]\nvalve_head_area: 1000 mm2\n", rows.join(", "));
+        let mut b = build(&yaml).unwrap();
+        let pressure = 50e5;
+        for deg in [-170.0, -120.0, 100.0, 150.0] {
+            let a = f64::to_radians(deg);
+            let closed = outputs_of(b.as_mut(), &[], &[a, 100.0, f64::NAN, f64::NAN], 0.0);
+            let loaded = outputs_of(b.as_mut(), &[], &[a, 100.0, f64::NAN, pressure], 0.0);
+            assert!(closed["valve_lift"].abs() < 1e-12, "{deg}: lift {}", closed["valve_lift"]);
+            assert_eq!(loaded["contact_force"], closed["contact_force"], "{deg} deg");
+        }
+        // Open, the gas force (p - 1 atm) A pushes the valve closed through the cam.
+        let a = f64::to_radians(30.0);
+        let free = outputs_of(b.as_mut(), &[], &[a, 100.0, f64::NAN, f64::NAN], 0.0);
+        let loaded = outputs_of(b.as_mut(), &[], &[a, 100.0, f64::NAN, pressure], 0.0);
+        let gas = (pressure - 101325.0) * 1e-3;
+        let added = loaded["contact_force"] - free["contact_force"];
+        assert!((added - gas).abs() < 0.02 * gas, "added {added} N, gas force {gas} N");
+    }
+
     #[test]
     fn lift_tables_inline_and_from_a_file() {
         let p = PolynomialLift::new(6e-3, 75f64.to_radians(), 0.0, 75f64.to_radians()).unwrap();
