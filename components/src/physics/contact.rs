@@ -306,6 +306,10 @@ pub fn greenwood_tripp_integral(n: f64, x: f64) -> f64 {
     const INTERVALS: usize = 400;
     let u_max = (12.0 + (-x).max(0.0)).sqrt();
     let h = u_max / INTERVALS as f64;
+    // u^(2n + 1): a whole power (n = 2, 5/2: u^5, u^6) by multiplication, not by powf.
+    let exponent = 2.0 * n + 1.0;
+    let whole = exponent.fract() == 0.0 && exponent.abs() <= 64.0;
+    let power = |u: f64| if whole { u.powi(exponent as i32) } else { u.powf(exponent) };
     let mut sum = 0.0;
     for i in 0..=INTERVALS {
         let u = i as f64 * h;
@@ -317,7 +321,7 @@ pub fn greenwood_tripp_integral(n: f64, x: f64) -> f64 {
         } else {
             2.0
         };
-        let value = if u == 0.0 { 0.0 } else { 2.0 * u.powf(2.0 * n + 1.0) * (-0.5 * (t + x) * (t + x)).exp() };
+        let value = if u == 0.0 { 0.0 } else { 2.0 * power(u) * (-0.5 * (t + x) * (t + x)).exp() };
         sum += weight * value;
     }
     sum * h / 3.0 / (2.0 * PI).sqrt()
