@@ -300,14 +300,14 @@ fn valve_trains_are_slaved_by_their_lobe_phases_and_match_the_full_solve() {
     let full = md13(&["simulation.master_slave=false"]);
     let slaves = &phased.summary.master_slave;
     // Lobe phases of the model (cam deg); cylinder k's trains follow valves1's.
-    let intake = [230.0, 110.0, 350.0, 170.0, 290.0, 50.0];
-    let exhaust = [125.0, 5.0, 245.0, 65.0, 185.0, 305.0];
+    let intake: [f64; 6] = [230.0, 110.0, 350.0, 170.0, 290.0, 50.0];
+    let exhaust: [f64; 6] = [125.0, 5.0, 245.0, 65.0, 185.0, 305.0];
     for k in 2..=6 {
         for (kind, phases) in [("intake", &intake), ("exhaust", &exhaust)] {
             let name = format!("valves{k}/{kind}");
             let slave = slaves.get(&name).unwrap_or_else(|| panic!("{name} is not a slave: {slaves:?}"));
             assert_eq!(slave.master, format!("valves1/{kind}"));
-            let delay = (2.0 * (phases[k - 1] - phases[0]) as f64).rem_euclid(720.0);
+            let delay = (2.0 * (phases[k - 1] - phases[0])).rem_euclid(720.0);
             assert!((slave.delay_deg - delay).abs() < 1e-9, "{name}: {} vs {delay}", slave.delay_deg);
         }
     }
