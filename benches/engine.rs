@@ -1,6 +1,7 @@
 //! Criterion benchmarks of whole-engine cases: one operating point of the Volvo MD13 (load,
 //! build and compile excluded, then included), the MD13 with its bearings at map (13 and all 19)
-//! and at hd, one hd steady solve and one warm-started hd step, and the single-cylinder demo.
+//! and at hd, one `map` bearing step per mobility, one hd steady solve and one warm-started hd
+//! step, and the single-cylinder demo.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tribograph::model::{load, LoadOptions, ModelSource, DEFAULT_MODEL};
@@ -114,6 +115,70 @@ fn hd_steady_solve(c: &mut Criterion) {
     c.bench_function("hd_steady_solve_swift_stieber_90x16", |b| b.iter(|| solve(&ss).expect("solves")));
 }
 
+/// One `map` journal-bearing step as the simulator runs it: `compute` and `derivatives` at the
+/// step start and at the Heun predictor state (two evaluations), MD13 main-bearing geometry
+/// under a rotating 20-60 kN load, for each mobility.
+fn map_bearing_step(c: &mut Criterion) {
+    use std::sync::Arc;
+    use tribograph_components::block::{
+        BlockSpec, BuildContext, EngineMode, Inputs, OperatingPoint, Outputs, StepContext,
+    };
+    use tribograph_components::physics::oil::{grade, Oil};
+    let oil = Arc::new(grade("SAE 15W-40").expect("grade"));
+    let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| oil.clone()) };
+    let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
+    let speed = 125.66;
+    let operating_point = OperatingPoint { speed, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 };
+    for mobility in ["short_bearing", "booker", "hd_table"] {
+        let yaml = format!(
+            "type: journal_bearing\nfidelity: map\nmobility: {mobility}\ndiameter: 108 mm\nwidth: 37 mm\nclearance: 45 um\n"
+        );
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(&yaml).expect("spec");
+        let ctx = BuildContext { block_name: "main1", operating_point, strokes: 4, oils: &oils, read_data: &read };
+        let mut block = spec.build(&ctx).expect("builds");
+        let iface = block.interface().clone();
+        let widths = |ports: &[tribograph_components::block::Port]| -> Vec<usize> {
+            ports.iter().scan(0, |o, p| Some(std::mem::replace(o, *o + p.quantity.width()))).collect()
+        };
+        let (in_offsets, out_offsets) = (widths(&iface.inputs), widths(&iface.outputs));
+        let n_out: usize = iface.outputs.iter().map(|p| p.quantity.width()).sum();
+        let mut values = vec![0.0; n_out];
+        let step_angle = 0.5f64.to_radians();
+        let mut x = [0.1, -0.6];
+        let mut k = 1usize;
+        c.bench_function(&format!("map_bearing_step_{mobility}"), |b| {
+            b.iter(|| {
+                let theta = (k % 1440) as f64 * step_angle;
+                let w = 4.0e4 + 2.0e4 * (2.0 * theta).cos();
+                let inputs = [w * theta.sin(), -w * theta.cos(), speed, 0.0, 0.0, f64::NAN, f64::NAN];
+                let step = StepContext {
+                    time: k as f64 * step_angle / speed,
+                    crank_angle: theta,
+                    cycle_angle: 4.0 * std::f64::consts::PI,
+                    step_angle,
+                    step_time: step_angle / speed,
+                    cycle: 1,
+                    step: k % 1440,
+                    operating_point,
+                };
+                let mut dx = [0.0; 2];
+                let mut dx2 = [0.0; 2];
+                for (state, rate) in [(x, &mut dx), ([x[0] + 1e-4, x[1] - 1e-4], &mut dx2)] {
+                    let ins = Inputs::new(&inputs, &in_offsets);
+                    block
+                        .compute(0, &step, &state, ins, &mut Outputs::new(&mut values, &out_offsets))
+                        .expect("computes");
+                    block.derivatives(&step, &state, Inputs::new(&inputs, &in_offsets), rate).expect("rate");
+                }
+                let h = step.step_time;
+                x = [x[0] + 0.5 * h * (dx[0] + dx2[0]), x[1] + 0.5 * h * (dx[1] + dx2[1])];
+                k += 1;
+                values[1]
+            })
+        });
+    }
+}
+
 fn single_cylinder(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/models/single_cylinder.yaml");
     let model = load(&ModelSource::File(path), &LoadOptions::default()).expect("loads");
@@ -126,7 +191,7 @@ fn single_cylinder(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = md13_operating_point, md13_bearing_fidelities, hd_steady_solve, hd_warm_step, single_cylinder
+    targets = md13_operating_point, md13_bearing_fidelities, map_bearing_step, hd_steady_solve, hd_warm_step, single_cylinder
 }
 criterion_group! {
     name = slow;

@@ -25,6 +25,14 @@ use tribograph_components::block::{Block, BlockError, Inputs, OperatingPoint, Ou
 use crate::graph::{BlockWiring, Compiled, ScheduledSection};
 use crate::model::sections::{EngineSpec, Integrator, SimulationSpec};
 
+/// Smallest cosine between a block's last two cycle-to-cycle state changes for which its
+/// settling is taken as one geometric mode and extrapolated.
+const EXTRAPOLATION_MIN_COSINE: f64 = 0.95;
+
+/// Largest cycle-to-cycle contraction ratio that is extrapolated (the step to the limit is
+/// `rho / (1 - rho)` times the last change: at most 4).
+const EXTRAPOLATION_MAX_RATIO: f64 = 0.8;
+
 /// Why a run stopped early: which block, where, and everything computed before.
 #[derive(Debug)]
 pub struct SimError {
@@ -227,6 +235,12 @@ impl Simulator {
             .collect();
         let names = self.compiled.names.clone();
         let op = self.op;
+        // Cycle-start extrapolation (module doc): the cycle-end states of the plain cycles since
+        // the last extrapolation, whether it is still on, and the residual an extrapolation
+        // followed (the next plain cycle must beat it).
+        let mut plain_ends: Vec<Vec<f64>> = Vec::new();
+        let mut extrapolate = true;
+        let mut extrapolated_at: Option<f64> = None;
 
         for cycle in 0..self.settings.max_cycles as usize {
             let mut friction_sum = vec![0.0; nf];
@@ -370,6 +384,23 @@ impl Simulator {
             if converged {
                 break;
             }
+            if let Some(before) = extrapolated_at.take() {
+                // Safeguard: the plain cycle from an extrapolated start must change less than
+                // the cycle the extrapolation followed, else plain cycling goes on alone.
+                if !(residual < before) {
+                    extrapolate = false;
+                }
+            }
+            if extrapolate {
+                plain_ends.push(x.clone());
+                if plain_ends.len() >= 3 && self.extrapolate_cycle_start(&plain_ends, &state_scale, &checked, &mut x) {
+                    extrapolated_at = Some(residual);
+                    // The next cycle's state change is measured from where it starts.
+                    prev_states = Some(x.clone());
+                    plain_ends.clear();
+                    plain_ends.push(x.clone());
+                }
+            }
         }
         let mut run = last.expect("at least one cycle");
         if !run.converged {
@@ -379,6 +410,47 @@ impl Simulator {
             ));
         }
         Ok(run)
+    }
+
+    /// Geometric (Aitken) extrapolation of the cycle-start states of the blocks that hold the
+    /// run (module doc): from the last three cycle-end states `e0, e1, e2` of plain cycles, for
+    /// every block whose checked states still change by more than the tolerance over a cycle
+    /// and whose last two changes `d1 = e1 - e0`, `d2 = e2 - e1` (each state over its amplitude
+    /// `scale`) point the same way (one dominant decaying mode: `cos(d1, d2) >= 0.95`) with the
+    /// ratio `rho = d1 . d2 / d1 . d1` in `(0, 0.8]`, the checked states move on to the limit of
+    /// that geometric sequence, `x = e2 + rho / (1 - rho) d2`. Auxiliary states are left to the
+    /// block's implicit update, slaves to their master. Returns whether any state moved.
+    fn extrapolate_cycle_start(&self, ends: &[Vec<f64>], scale: &[f64], checked: &[bool], x: &mut [f64]) -> bool {
+        let [e0, e1, e2] = [&ends[ends.len() - 3], &ends[ends.len() - 2], &ends[ends.len() - 1]];
+        let mut moved = false;
+        for (bi, w) in self.compiled.wiring.iter().enumerate() {
+            if w.states.is_empty() || self.compiled.slaves[bi].is_some() {
+                continue;
+            }
+            let (mut d1d2, mut d1d1, mut d2d2, mut change) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+            for i in w.states.clone().filter(|&i| checked[i]) {
+                let s = scale[i].max(1e-300);
+                let (d1, d2) = ((e1[i] - e0[i]) / s, (e2[i] - e1[i]) / s);
+                d1d2 += d1 * d2;
+                d1d1 += d1 * d1;
+                d2d2 += d2 * d2;
+                change = change.max(d2.abs());
+            }
+            if !(change > self.settings.tolerance && d1d1 > 0.0) {
+                continue;
+            }
+            let rho = d1d2 / d1d1;
+            let aligned = d1d2 > 0.0 && d1d2 * d1d2 >= EXTRAPOLATION_MIN_COSINE.powi(2) * d1d1 * d2d2;
+            if !(aligned && rho > 0.0 && rho <= EXTRAPOLATION_MAX_RATIO) {
+                continue;
+            }
+            let factor = rho / (1.0 - rho);
+            for i in w.states.clone().filter(|&i| checked[i]) {
+                x[i] = e2[i] + factor * (e2[i] - e1[i]);
+            }
+            moved = true;
+        }
+        moved
     }
 
     /// Run every stage once (`predictor`: only the blocks that feed a state derivative).

@@ -600,6 +600,12 @@ impl Film {
     /// `p = 1.5 eta L^2 max(0, -V . m(theta)) / h(theta)^3`, with `V` the squeeze velocity
     /// `de/dt - omega_bar z x e` and `m` the unit vector at `theta` from the line of centres;
     /// the largest of 120 samples, refined by the parabola through it and its neighbours.
+    ///
+    /// The samples are visited outwards from the minimum film (`theta = pi`, where `h` is
+    /// smallest), and the search stops once `1.5 eta L^2 |V| / h^3`, a bound on every sample
+    /// further out (`h` grows away from the minimum film and `-V . m <= |V|`), falls below the
+    /// largest sample so far: the same sample is found as by visiting all 120 (ties go to the
+    /// lower index, as in index order), usually after a few tens.
     fn short_bearing_peak_pressure(&self, viscosity: f64, eps: [f64; 2], velocity: [f64; 2], omega_bar: f64) -> f64 {
         let g = &self.geometry;
         let c = g.clearance;
@@ -608,16 +614,79 @@ impl Film {
         let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
         let t_hat = [-e_hat[1], e_hat[0]];
         let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
+        let coefficient = 1.5 * viscosity * g.length * g.length;
         let pressure = |(cos, sin): (f64, f64)| {
             let g_theta = ve * cos + vt * sin;
             if g_theta < 0.0 {
                 let h = c * (1.0 + magnitude * cos);
-                1.5 * viscosity * g.length * g.length * (-g_theta) / (h * h * h)
+                coefficient * (-g_theta) / (h * h * h)
             } else {
                 0.0
             }
         };
-        // The largest sample and its neighbours, without an allocation.
+        let n = self.samples.len();
+        let speed_bound = coefficient * (ve * ve + vt * vt).sqrt() * (1.0 + 1e-9);
+        let (mut k, mut pk) = (0, 0.0);
+        let mut visit = |i: usize, k: &mut usize, pk: &mut f64| {
+            let value = pressure(self.samples[i]);
+            if value > *pk || (value == *pk && value > 0.0 && i < *k) {
+                (*k, *pk) = (i, value);
+            }
+        };
+        let middle = n / 2;
+        for offset in 0..=middle {
+            let (below, above) = (middle - offset, (middle + offset) % n);
+            // The thinner film of the pair (their cosines agree up to rounding).
+            let cos = self.samples[below].0.min(self.samples[above].0);
+            let h = c * (1.0 + magnitude * cos) * (1.0 - 1e-12);
+            if speed_bound / (h * h * h) < pk {
+                break;
+            }
+            visit(below, &mut k, &mut pk);
+            if above != below {
+                visit(above, &mut k, &mut pk);
+            }
+        }
+        if pk <= 0.0 {
+            return 0.0;
+        }
+        let (pm, pp) = (pressure(self.samples[(k + n - 1) % n]), pressure(self.samples[(k + 1) % n]));
+        let curvature = pm - 2.0 * pk + pp;
+        if curvature < 0.0 {
+            // Vertex of the parabola through the three samples.
+            pk - (pp - pm) * (pp - pm) / (8.0 * curvature)
+        } else {
+            pk
+        }
+    }
+
+    /// [`Film::short_bearing_peak_pressure`] by visiting every sample in index order (the
+    /// reference the pruned search is tested against).
+    #[cfg(test)]
+    fn short_bearing_peak_pressure_all_samples(
+        &self,
+        viscosity: f64,
+        eps: [f64; 2],
+        velocity: [f64; 2],
+        omega_bar: f64,
+    ) -> f64 {
+        let g = &self.geometry;
+        let c = g.clearance;
+        let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
+        let magnitude = eps[0].hypot(eps[1]);
+        let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
+        let t_hat = [-e_hat[1], e_hat[0]];
+        let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
+        let coefficient = 1.5 * viscosity * g.length * g.length;
+        let pressure = |(cos, sin): (f64, f64)| {
+            let g_theta = ve * cos + vt * sin;
+            if g_theta < 0.0 {
+                let h = c * (1.0 + magnitude * cos);
+                coefficient * (-g_theta) / (h * h * h)
+            } else {
+                0.0
+            }
+        };
         let n = self.samples.len();
         let (mut k, mut pk) = (0, 0.0);
         for (i, &cs) in self.samples.iter().enumerate() {
@@ -632,7 +701,6 @@ impl Film {
         let (pm, pp) = (pressure(self.samples[(k + n - 1) % n]), pressure(self.samples[(k + 1) % n]));
         let curvature = pm - 2.0 * pk + pp;
         if curvature < 0.0 {
-            // Vertex of the parabola through the three samples.
             pk - (pp - pm) * (pp - pm) / (8.0 * curvature)
         } else {
             pk
@@ -1418,6 +1486,35 @@ pub(crate) mod tests {
             let later = run_with_state(b.as_mut(), &step(125.0), &[0.0, -0.3], &inputs);
             assert!((later[idx("eccentricity")] - 0.3).abs() < 1e-12, "{fidelity}");
         }
+    }
+
+    /// The pruned peak-pressure search finds the same sample, so the same number to the bit,
+    /// as visiting all 120 samples, over eccentricities from 0 to 0.999 and squeeze velocities
+    /// in every direction (and none).
+    #[test]
+    fn pruned_peak_pressure_search_equals_the_full_scan() {
+        let film = Film {
+            geometry: BearingGeometry::new(0.054, 0.037, 45e-6).unwrap(),
+            oil: Arc::new(crate::physics::oil::grade("SAE 15W-40").unwrap()),
+            contact: GreenwoodTripp::from_roughness_parameters(0.2e-6, 0.061, 0.0012, 1.5e11).unwrap(),
+            boundary_friction: 0.1,
+            samples: peak_samples(),
+        };
+        let mut positive = 0;
+        for i in 0..4000 {
+            let t = i as f64;
+            let m = [0.0, 1e-6, 0.3, 0.7, 0.9, 0.99, 0.999][i % 7] * (1.0 - 1e-3 * (t * 0.37).sin().abs());
+            let psi = t * 0.731;
+            let eps = [m * psi.cos(), m * psi.sin()];
+            let speed = [0.0, 1e-3, 0.05, 2.0][(i / 7) % 4];
+            let velocity = [speed * (t * 1.93).cos() * 45e-6, speed * (t * 1.93).sin() * 45e-6];
+            let omega_bar = [0.0, 60.0, -125.0][(i / 28) % 3];
+            let fast = film.short_bearing_peak_pressure(0.01, eps, velocity, omega_bar);
+            let all = film.short_bearing_peak_pressure_all_samples(0.01, eps, velocity, omega_bar);
+            assert_eq!(fast.to_bits(), all.to_bits(), "case {i}: eps {eps:?}, v {velocity:?}: {fast} vs {all}");
+            positive += usize::from(all > 0.0);
+        }
+        assert!(positive > 2500, "{positive}");
     }
 
     /// A load the film cannot carry: the journal goes to the clearance and asperity contact
