@@ -1,7 +1,7 @@
 //! Criterion benchmarks of whole-engine cases: one operating point of the Volvo MD13 (load,
 //! build and compile excluded, then included), the MD13 with its bearings at map (13 and all 19)
-//! and at hd, one `map` bearing step per mobility, one hd steady solve and one warm-started hd
-//! step, and the single-cylinder demo.
+//! and at hd, one `map` bearing step per mobility, the build of one hd mobility table, one hd
+//! steady solve and one warm-started hd step, and the single-cylinder demo.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tribograph::model::{load, LoadOptions, ModelSource, DEFAULT_MODEL};
@@ -179,6 +179,17 @@ fn map_bearing_step(c: &mut Criterion) {
     }
 }
 
+/// Building the hd mobility table of one L/D (the MD13 main bearing's, 37 / 108) on the default
+/// 48 x 8 grid, uncached: rows in parallel over the rayon pool.
+fn hd_mobility_table_build(c: &mut Criterion) {
+    use tribograph_components::physics::mobility_table::HdMobilityTable;
+    use tribograph_components::physics::reynolds::GridSettings;
+    let grid = GridSettings { n_theta: 48, n_z: 8, use_symmetry: true };
+    c.bench_function("hd_mobility_table_build_48x8", |b| {
+        b.iter(|| HdMobilityTable::build(37.0 / 108.0, grid).expect("builds"))
+    });
+}
+
 fn single_cylinder(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/models/single_cylinder.yaml");
     let model = load(&ModelSource::File(path), &LoadOptions::default()).expect("loads");
@@ -191,7 +202,7 @@ fn single_cylinder(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = md13_operating_point, md13_bearing_fidelities, map_bearing_step, hd_steady_solve, hd_warm_step, single_cylinder
+    targets = md13_operating_point, md13_bearing_fidelities, map_bearing_step, hd_mobility_table_build, hd_steady_solve, hd_warm_step, single_cylinder
 }
 criterion_group! {
     name = slow;

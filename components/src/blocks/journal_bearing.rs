@@ -458,7 +458,7 @@ impl BlockSpec for JournalBearingSpec {
                         Box::new(table)
                     }
                 };
-                Model::Map { film: film()?, mobility }
+                Model::Map { film: film()?, mobility, viscosity_at: None }
             }
             Fidelity::Hd => {
                 interface = interface.state("eccentricity_x", Quantity::Dimensionless);
@@ -610,7 +610,7 @@ impl Film {
         let g = &self.geometry;
         let c = g.clearance;
         let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
-        let magnitude = eps[0].hypot(eps[1]);
+        let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
         let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
         let t_hat = [-e_hat[1], e_hat[0]];
         let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
@@ -673,7 +673,7 @@ impl Film {
         let g = &self.geometry;
         let c = g.clearance;
         let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
-        let magnitude = eps[0].hypot(eps[1]);
+        let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
         let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
         let t_hat = [-e_hat[1], e_hat[0]];
         let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
@@ -713,9 +713,17 @@ const PEAK_SAMPLES: usize = 120;
 
 /// The fidelity's runtime model.
 enum Model {
-    Revolute { friction_coefficient: f64 },
+    Revolute {
+        friction_coefficient: f64,
+    },
     Qss(Film),
-    Map { film: Film, mobility: Box<dyn MobilityModel> },
+    Map {
+        film: Film,
+        mobility: Box<dyn MobilityModel>,
+        /// The last `(film temperature, viscosity)`: the temperature rarely changes between
+        /// evaluations, and the viscosity law costs an exponential.
+        viscosity_at: Option<(f64, f64)>,
+    },
     Hd(Box<HdModel>),
 }
 
@@ -872,8 +880,15 @@ impl JournalBearing {
                     side_flow: q.side_flow,
                 })
             }
-            Model::Map { film, mobility } => {
-                let viscosity = film.oil.viscosity(temperature);
+            Model::Map { film, mobility, viscosity_at } => {
+                let viscosity = match *viscosity_at {
+                    Some((t, mu)) if t.to_bits() == temperature.to_bits() => mu,
+                    _ => {
+                        let mu = film.oil.viscosity(temperature);
+                        *viscosity_at = Some((temperature, mu));
+                        mu
+                    }
+                };
                 let eps = clamp_eps(x);
                 let (velocity, fc) = mixed_lubrication_velocity(
                     mobility.as_ref(),
@@ -886,7 +901,7 @@ impl JournalBearing {
                     &film.contact,
                 )
                 .map_err(err)?;
-                let contact_force = fc[0].hypot(fc[1]);
+                let contact_force = (fc[0] * fc[0] + fc[1] * fc[1]).sqrt();
                 let film_load = [load[0] - fc[0], load[1] - fc[1]];
                 let f = bearing_friction(
                     &film.geometry,
@@ -900,7 +915,7 @@ impl JournalBearing {
                 )
                 .map_err(err)?;
                 let c = film.geometry.clearance;
-                let magnitude = eps[0].hypot(eps[1]);
+                let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
                 let min_film = c * (1.0 - magnitude);
                 let omega_bar = 0.5 * (omega_j + omega_h);
                 Ok(Evaluation {

@@ -95,8 +95,10 @@ fn cross(a: Vector2, b: Vector2) -> f64 {
     a[0] * b[1] - a[1] * b[0]
 }
 
+/// `|a|` as `sqrt(a . a)`: the vectors here (eccentricity ratios, loads, velocities) are far
+/// from overflow, and this is several times cheaper than `hypot`, agreeing to an ulp.
 fn norm(a: Vector2) -> f64 {
-    a[0].hypot(a[1])
+    (a[0] * a[0] + a[1] * a[1]).sqrt()
 }
 
 /// Validate an eccentricity-ratio vector (finite, `|eps| < 1`) and return its magnitude.
@@ -288,8 +290,7 @@ impl MobilityModel for ShortBearingMobility {
                 [0.5 * d_over_l_squared * v[0], 0.5 * d_over_l_squared * v[1]]
             }
             FilmExtent::HalfFilm => {
-                let beta = half_film_squeeze_direction(magnitude, w_local)?;
-                let (sin_beta, cos_beta) = beta.sin_cos();
+                let (_, sin_beta, cos_beta) = half_film_squeeze_direction(magnitude, w_local)?;
                 let v_hat = [cos_beta, sin_beta];
                 let kv = apply(half_film_matrix(magnitude, v_hat[1], v_hat[0]), v_hat);
                 let scale = 0.5 * d_over_l_squared / norm(kv);
@@ -325,8 +326,10 @@ impl MobilityModel for BookerApproximateMobility {
         let (zeta, kappa) = (dot(eps, along), dot(eps, across));
         let d_over_l_squared = 1.0 / (slenderness * slenderness);
         let one_minus_zeta = 1.0 - zeta;
-        let m_zeta = d_over_l_squared * one_minus_zeta.powf(2.5) / PI;
-        let m_kappa = -d_over_l_squared * 4.0 * kappa * one_minus_zeta.powf(1.5) / (PI * PI);
+        // (1 - zeta)^(3/2) and ^(5/2) from one square root (`powf` costs several times more).
+        let power_1_5 = one_minus_zeta * one_minus_zeta.sqrt();
+        let m_zeta = d_over_l_squared * one_minus_zeta * power_1_5 / PI;
+        let m_kappa = -d_over_l_squared * 4.0 * kappa * power_1_5 / (PI * PI);
         Ok([m_zeta * along[0] + m_kappa * across[0], m_zeta * along[1] + m_kappa * across[1]])
     }
 }
@@ -357,32 +360,44 @@ fn half_film_matrix(eps: f64, sin_beta: f64, cos_beta: f64) -> [[f64; 2]; 2] {
 }
 
 /// The direction `beta` (eccentricity frame) of the squeeze velocity whose half-film load
-/// `K(beta) v(beta)` points along `w_local`: the root of `f(beta) = w x K(beta) v(beta)` on
-/// `(theta_w - pi/2, theta_w + pi/2)` (one sign change there, tested; `f` has the sign of the
-/// angle from `w` to `K v`). Safeguarded Newton: `dK/dbeta` is the integrand at the arc ends,
-/// both `n n^T` with `n = (-sin beta, cos beta)` orthogonal to `v`, so `f'(beta) = w x K n`
-/// exactly. It starts from the direction of Booker's approximate mobility (within 0.031 rad
-/// for eps <= 0.9, [`BookerApproximateMobility`]); a step leaving the bracket is replaced by
-/// bisection. It stops after a Newton step below 1e-8 rad (quadratic convergence: the error
-/// left is of order 1e-16 rad) or when the bracket is narrower than 1e-13 rad (a root at its
-/// end).
-fn half_film_squeeze_direction(eps: f64, w_local: Vector2) -> Result<f64, BearingError> {
+/// `K(beta) v(beta)` points along `w_local`, with its `(sin, cos)`: the root of
+/// `f(beta) = w x K(beta) v(beta)` on `(theta_w - pi/2, theta_w + pi/2)` (one sign change there,
+/// tested; `f` has the sign of the angle from `w` to `K v`). Safeguarded Newton: `dK/dbeta` is
+/// the integrand at the arc ends, both `n n^T` with `n = (-sin beta, cos beta)` orthogonal to
+/// `v`, so `f'(beta) = w x K n` exactly. It starts from the direction of Booker's approximate
+/// mobility (within 0.031 rad for eps <= 0.9, [`BookerApproximateMobility`]); a step leaving
+/// the bracket is replaced by bisection. It stops after a Newton step below 1e-8 rad
+/// (quadratic convergence: the error left is of order 1e-16 rad) or when the bracket is
+/// narrower than 1e-13 rad (a root at its end).
+///
+/// `(sin, cos)` of the iterate are carried along instead of recomputed: the Booker start is
+/// the load direction turned by Booker's angle (both unit vectors, no trigonometric call), a
+/// Newton step `delta` turns them by `(sin delta, cos delta)` from [`small_angle_sin_cos`]
+/// (exact to rounding for the steps it takes, below 0.1 rad), and only bisection steps call
+/// `sin_cos`.
+fn half_film_squeeze_direction(eps: f64, w_local: Vector2) -> Result<(f64, f64, f64), BearingError> {
     let theta_w = w_local[1].atan2(w_local[0]);
     let margin = 1e-9;
     let (mut a, mut b) = (theta_w - 0.5 * PI + margin, theta_w + 0.5 * PI - margin);
     // Booker's direction in the eccentricity frame: (pi (1 - zeta), -4 kappa) in the load frame.
     let n = norm(w_local);
     let (zeta, kappa) = (eps * w_local[0] / n, -eps * w_local[1] / n);
-    let mut x = theta_w + (-4.0 * kappa).atan2(PI * (1.0 - zeta));
-    if !(x > a && x < b) {
+    let booker = [PI * (1.0 - zeta), -4.0 * kappa];
+    let mut x = theta_w + booker[1].atan2(booker[0]);
+    let (mut s, mut c) = if x > a && x < b {
+        // The load direction w_hat turned by Booker's angle.
+        let nb = norm(booker);
+        let (wc, ws, bc, bs) = (w_local[0] / n, w_local[1] / n, booker[0] / nb, booker[1] / nb);
+        (ws * bc + wc * bs, wc * bc - ws * bs)
+    } else {
         x = 0.5 * (a + b);
-    }
+        x.sin_cos()
+    };
     for _ in 0..200 {
-        let (s, c) = x.sin_cos();
         let k = half_film_matrix(eps, s, c);
         let f = cross(w_local, apply(k, [c, s]));
         if f == 0.0 {
-            return Ok(x);
+            return Ok((x, s, c));
         }
         let df = cross(w_local, apply(k, [-s, c]));
         if f < 0.0 {
@@ -391,19 +406,35 @@ fn half_film_squeeze_direction(eps: f64, w_local: Vector2) -> Result<f64, Bearin
             b = x;
         }
         let newton = x - f / df;
-        if df > 0.0 && newton > a && newton < b {
+        if df > 0.0 && newton > a && newton < b && (newton - x).abs() < SMALL_ANGLE {
+            let (sd, cd) = small_angle_sin_cos(newton - x);
+            (s, c) = (s * cd + c * sd, c * cd - s * sd);
             if (newton - x).abs() < 1e-8 {
-                return Ok(newton);
+                return Ok((newton, s, c));
             }
             x = newton;
         } else {
-            x = 0.5 * (a + b);
+            x = if df > 0.0 && newton > a && newton < b { newton } else { 0.5 * (a + b) };
+            (s, c) = x.sin_cos();
         }
         if b - a < 1e-13 {
-            return Ok(x);
+            return Ok((x, s, c));
         }
     }
     Err(BearingError::NotConverged("short-bearing mobility direction"))
+}
+
+/// Largest angle [`small_angle_sin_cos`] is used for.
+const SMALL_ANGLE: f64 = 0.1;
+
+/// `(sin d, cos d)` for `|d| <= 0.1` by their Taylor series to `d^11` and `d^12` (the first
+/// term left out is below `1e-20` there, far under an ulp).
+fn small_angle_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let sin = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0 * (1.0 - d2 / 110.0)))));
+    let cos = 1.0
+        - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0 * (1.0 - d2 / 132.0)))));
+    (sin, cos)
 }
 
 fn contact_rule() -> &'static GaussLegendre {
@@ -722,6 +753,28 @@ mod tests {
                         general[i][j]
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn small_angle_sin_cos_is_exact_to_rounding() {
+        for k in -1000..=1000 {
+            let d = SMALL_ANGLE * k as f64 / 1000.0;
+            let (s, c) = small_angle_sin_cos(d);
+            assert!((s - d.sin()).abs() <= 2.0 * f64::EPSILON * d.abs(), "{d}: {s} vs {}", d.sin());
+            assert!((c - d.cos()).abs() <= 2.0 * f64::EPSILON, "{d}: {c} vs {}", d.cos());
+        }
+    }
+
+    /// The carried `(sin, cos)` of the half-film direction are those of the angle returned.
+    #[test]
+    fn half_film_direction_carries_its_sine_and_cosine() {
+        for eps in [0.0, 0.2, 0.6, 0.9, 0.99] {
+            for k in 0..36 {
+                let theta_w = k as f64 * PI / 18.0 - PI + 0.01;
+                let (beta, s, c) = half_film_squeeze_direction(eps, [theta_w.cos(), theta_w.sin()]).unwrap();
+                assert!((s - beta.sin()).abs() < 1e-15 && (c - beta.cos()).abs() < 1e-15, "eps {eps}, {theta_w}");
             }
         }
     }

@@ -22,12 +22,20 @@
 //! [`ECCENTRICITY_NODES`], `alpha` every 10 deg on `[0, 180]`; beyond the last eccentricity
 //! node `C` is held at its value there (Booker's form carries the growth of the film force).
 //!
-//! Tables are deterministic (serial, fixed order) and cached process-wide per `L / D` and grid
-//! in a mutex-guarded map: a pure function of its key, so sharing it changes no result.
+//! Tables are deterministic and cached process-wide per `L / D` and grid in a mutex-guarded
+//! map: a pure function of its key, so sharing it changes no result. The build solves the rows
+//! of eccentricity nodes in parallel (rayon): each row has its own solver, warm-started along
+//! `alpha` from its first node, and nothing is reduced across rows, so the table is the same
+//! to the bit for any number of threads (tested).
+//!
+//! The build takes about 30-50 ms per `L / D` on the default 48 x 8 grid here (one core),
+//! about half that on two; the MD13's bearings need three tables.
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::{Arc, Mutex, OnceLock};
+
+use rayon::prelude::*;
 
 use crate::physics::mobility::{BookerApproximateMobility, MobilityModel, Vector2};
 use crate::physics::reynolds::{BearingGeometry, BearingProblem, GridSettings, ReynoldsError, ReynoldsSolver, Speeds};
@@ -98,21 +106,29 @@ impl HdMobilityTable {
         let geometry = BearingGeometry { radius, length: slenderness * 2.0 * radius, radial_clearance: 50e-6 };
         let mut problem = BearingProblem::plain(geometry, 0.01);
         problem.grid = grid;
-        let mut solver = ReynoldsSolver::new(problem).map_err(|e| BearingError::Table(e.to_string()))?;
-        let mut ratio = Vec::with_capacity(ECCENTRICITY_NODES.len() * ALPHA_NODES);
-        let mut worst_residual = 0.0f64;
-        for &eps_node in &ECCENTRICITY_NODES {
+        // One row per eccentricity node, each with its own solver, warm-started along alpha:
+        // the rows are independent, so they fan out over threads (their solves are the work of
+        // the build) and are collected in node order; nothing is summed across them.
+        let row = |eps_node: f64| -> Result<(Vec<[f64; 2]>, f64), BearingError> {
+            let mut solver = ReynoldsSolver::new(problem).map_err(|e| BearingError::Table(e.to_string()))?;
             let eps = eps_node.max(1e-3);
             let mut warm = None;
+            let mut ratios = Vec::with_capacity(ALPHA_NODES);
+            let mut worst_residual = 0.0f64;
             for k in 0..ALPHA_NODES {
                 let alpha = k as f64 * PI / (ALPHA_NODES - 1) as f64;
                 let (m_hd, residual) = hd_mobility(&mut solver, eps, alpha, &mut warm)
                     .map_err(|e| BearingError::Table(format!("mobility table at eps {eps}, alpha {alpha}: {e}")))?;
                 worst_residual = worst_residual.max(residual);
                 let m_b = BookerApproximateMobility.mobility([eps, 0.0], [alpha.cos(), alpha.sin()], slenderness)?;
-                ratio.push(cdiv(m_hd, m_b));
+                ratios.push(cdiv(m_hd, m_b));
             }
-        }
+            Ok((ratios, worst_residual))
+        };
+        let rows: Vec<(Vec<[f64; 2]>, f64)> =
+            ECCENTRICITY_NODES.par_iter().map(|&eps_node| row(eps_node)).collect::<Result<_, _>>()?;
+        let worst_residual = rows.iter().fold(0.0f64, |w, (_, r)| w.max(*r));
+        let ratio: Vec<[f64; 2]> = rows.into_iter().flat_map(|(r, _)| r).collect();
         Ok(HdMobilityTable { slenderness, grid, ratio, worst_residual })
     }
 
@@ -172,8 +188,8 @@ impl MobilityModel for HdMobilityTable {
         require_finite("load direction x", load_direction[0])?;
         require_finite("load direction y", load_direction[1])?;
         let m_b = BookerApproximateMobility.mobility(eps, load_direction, slenderness)?;
-        let magnitude = eps[0].hypot(eps[1]);
-        let n = load_direction[0].hypot(load_direction[1]);
+        let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
+        let n = (load_direction[0] * load_direction[0] + load_direction[1] * load_direction[1]).sqrt();
         if n == 0.0 {
             return Ok([0.0, 0.0]);
         }
@@ -234,6 +250,24 @@ mod tests {
             assert!(err < tolerance, "eps {eps}, alpha {alpha_deg}: table {local:?} vs hd {direct:?} ({err})");
         }
         eprintln!("worst relative mobility error between nodes {worst:.2e}");
+    }
+
+    /// The parallel build gives the same table to the bit on one thread and on two.
+    #[test]
+    fn table_is_the_same_for_any_thread_count() {
+        let build = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| HdMobilityTable::build(0.3, GridSettings { n_theta: 24, n_z: 4, use_symmetry: true }))
+                .unwrap()
+        };
+        let (one, two) = (build(1), build(2));
+        assert_eq!(one.ratio.len(), ECCENTRICITY_NODES.len() * ALPHA_NODES);
+        assert!(one
+            .ratio
+            .iter()
+            .zip(&two.ratio)
+            .all(|(a, b)| a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits()));
+        assert_eq!(one.worst_residual.to_bits(), two.worst_residual.to_bits());
     }
 
     /// For a short bearing the hd table tends to the short-bearing mobility (Ocvirk's limit).
