@@ -255,6 +255,44 @@ fn heun_integrates_a_first_order_lag_to_second_order() {
     assert!((order - 2.0).abs() < 0.2, "observed order {order} ({e1} -> {e2})");
 }
 
+/// A slowly settling state (tau = 0.1 s against a 60 ms cycle: each cycle leaves 55 % of the
+/// error) needs about 15 plain cycles to change by less than 1e-4; the cycle-start
+/// extrapolation (exact for this affine cycle map) lands on the periodic state after three and
+/// the plain fourth cycle confirms it, with the residual measured on that plain cycle.
+#[test]
+fn a_slowly_settling_state_is_extrapolated_to_its_periodic_value() {
+    let r = run_text(&lag_text(0.1), &[]);
+    assert!(r.summary.converged, "{:?}", r.summary.warnings);
+    assert_eq!(r.summary.cycles, 4, "residual {}", r.summary.residual);
+    assert!(r.summary.residual < 1e-10, "{}", r.summary.residual);
+    let lag = r.trace("probe1.lag").unwrap();
+    assert!(lag.iter().all(|v| (v - 1.0).abs() < 1e-10), "{:?}", &lag[..3]);
+    // Plain cycling to the same tolerance would take many more cycles (and a cycle limit
+    // below that leaves it unconverged, as before).
+    let ratio = (-0.06f64 / 0.1).exp();
+    let plain_cycles = 1.0 + (1e-4 / (1.0 - ratio)).ln() / ratio.ln();
+    assert!(plain_cycles > 10.0, "{plain_cycles}");
+    let limited = run_text(&lag_text(0.1), &["simulation.max_cycles=3"]);
+    assert!(!limited.summary.converged);
+}
+
+/// All 19 MD13 bearings at `map`: the held-up journal (the pins' lateral position settles by a
+/// factor of 20 a cycle) is extrapolated, and the run lands on the same periodic solution as
+/// one converged a hundred times tighter: every block's FMEP within the tolerance.
+#[test]
+fn extrapolated_cycles_give_the_same_periodic_solution_on_the_md13_map_bearings() {
+    let map = ["main*.fidelity=map", "cyl*/big_end.fidelity=map", "cyl*/pin.fidelity=map"];
+    let r = md13(&map);
+    assert!(r.summary.converged && r.summary.cycles <= 4, "{} cycles", r.summary.cycles);
+    let tight = md13(&[&map[..], &["simulation.tolerance=1e-6"]].concat());
+    assert!(tight.summary.converged);
+    let total = tight.summary.fmep_bar.total;
+    for (name, p) in &tight.summary.fmep_bar.blocks {
+        let q = r.summary.fmep_bar.blocks[name];
+        assert!((p - q).abs() <= 1e-4 * total, "{name}: {q} vs {p} bar");
+    }
+}
+
 fn md13(set: &[&str]) -> study::RunResult {
     let options =
         tribograph::model::LoadOptions { overrides: set.iter().map(|s| s.to_string()).collect(), ..Default::default() };

@@ -15,6 +15,14 @@
 //! period one cycle up to the step's Nyquist order). Cycles repeat until the cycle-mean friction
 //! of every block and every state at the cycle end change by less than the tolerance.
 //!
+//! Cycle-start extrapolation: a state that settles geometrically over cycles (a journal centre
+//! keeping a fixed fraction of its error each cycle) is extrapolated to the limit of that
+//! sequence from the cycle-end states of three plain cycles (Aitken's delta-squared process per
+//! block, `Simulator::extrapolate_cycle_start`); the cycle that follows is a plain cycle from
+//! the extrapolated start, and the convergence test is measured on it as on any other. If that
+//! cycle changes by no less than the one before the extrapolation, extrapolation is switched off
+//! for the run (plain cycling goes on). docs/simulation.md has the details.
+//!
 //! Parallel stages: blocks of one stage are independent, each writes only its own buffer, and
 //! buffers are copied back in block order, so results are bit-identical for any thread count.
 
