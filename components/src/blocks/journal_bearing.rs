@@ -627,7 +627,7 @@ impl Film {
         let n = self.samples.len();
         let speed_bound = coefficient * (ve * ve + vt * vt).sqrt() * (1.0 + 1e-9);
         let (mut k, mut pk) = (0, 0.0);
-        let mut visit = |i: usize, k: &mut usize, pk: &mut f64| {
+        let visit = |i: usize, k: &mut usize, pk: &mut f64| {
             let value = pressure(self.samples[i]);
             if value > *pk || (value == *pk && value > 0.0 && i < *k) {
                 (*k, *pk) = (i, value);
