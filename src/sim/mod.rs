@@ -395,7 +395,7 @@ impl Simulator {
             if let Some(before) = extrapolated_at.take() {
                 // Safeguard: the plain cycle from an extrapolated start must change less than
                 // the cycle the extrapolation followed, else plain cycling goes on alone.
-                if !(residual < before) {
+                if residual >= before || residual.is_nan() {
                     extrapolate = false;
                 }
             }
