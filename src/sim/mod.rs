@@ -41,6 +41,9 @@ const EXTRAPOLATION_MIN_COSINE: f64 = 0.95;
 /// `rho / (1 - rho)` times the last change: at most 4).
 const EXTRAPOLATION_MAX_RATIO: f64 = 0.8;
 
+/// Largest extrapolation step of a state, as a fraction of its amplitude over the cycle.
+const EXTRAPOLATION_MAX_STEP: f64 = 0.25;
+
 /// Why a run stopped early: which block, where, and everything computed before.
 #[derive(Debug)]
 pub struct SimError {
@@ -426,7 +429,8 @@ impl Simulator {
     /// and whose last two changes `d1 = e1 - e0`, `d2 = e2 - e1` (each state over its amplitude
     /// `scale`) point the same way (one dominant decaying mode: `cos(d1, d2) >= 0.95`) with the
     /// ratio `rho = d1 . d2 / d1 . d1` in `(0, 0.8]`, the checked states move on to the limit of
-    /// that geometric sequence, `x = e2 + rho / (1 - rho) d2`. Auxiliary states are left to the
+    /// that geometric sequence, `x = e2 + rho / (1 - rho) d2`, if that moves none of them by more
+    /// than a quarter of its amplitude over the cycle. Auxiliary states are left to the
     /// block's implicit update, slaves to their master. Returns whether any state moved.
     fn extrapolate_cycle_start(&self, ends: &[Vec<f64>], scale: &[f64], checked: &[bool], x: &mut [f64]) -> bool {
         let [e0, e1, e2] = [&ends[ends.len() - 3], &ends[ends.len() - 2], &ends[ends.len() - 1]];
@@ -453,6 +457,16 @@ impl Simulator {
                 continue;
             }
             let factor = rho / (1.0 - rho);
+            // A modest move only: at most a quarter of each state's amplitude over the cycle
+            // (a film thickness, say, must not be thrown across zero).
+            let modest = w
+                .states
+                .clone()
+                .filter(|&i| checked[i])
+                .all(|i| (factor * (e2[i] - e1[i])).abs() <= EXTRAPOLATION_MAX_STEP * scale[i]);
+            if !modest {
+                continue;
+            }
             for i in w.states.clone().filter(|&i| checked[i]) {
                 x[i] = e2[i] + factor * (e2[i] - e1[i]);
             }

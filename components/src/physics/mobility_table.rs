@@ -28,8 +28,8 @@
 //! `alpha` from its first node, and nothing is reduced across rows, so the table is the same
 //! to the bit for any number of threads (tested).
 //!
-//! The build takes about 30-50 ms per `L / D` on the default 48 x 8 grid here (one core),
-//! about half that on two; the MD13's bearings need three tables.
+//! The build of one `L / D` on the default 48 x 8 grid took 74 ms serially and 49 ms on two
+//! threads here (criterion `hd_mobility_table_build_48x8`, a shared 2-core machine).
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
