@@ -200,7 +200,7 @@ pub fn eccentricity_from_load_number(lambda: f64) -> Result<f64, BearingError> {
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     for _ in 0..200 {
         let q = one_minus_square(eps);
-        let value = (PI * eps).ln() + 0.5 * (1.0 + k * eps * eps).ln() - 2.0 * q.ln() - target;
+        let value = (PI * eps * (1.0 + k * eps * eps).sqrt() / (q * q)).ln() - target;
         if value > 0.0 {
             hi = eps;
         } else {
