@@ -58,8 +58,8 @@ use crate::physics::mobility_table::HdMobilityTable;
 use crate::physics::oil::Oil;
 use crate::physics::piston_friction::sign;
 use crate::physics::reynolds::{
-    BearingGeometry as HdGeometry, BearingProblem, Cavitation, CentreVelocitySolution, GridSettings, ReynoldsSolver,
-    Speeds as HdSpeeds, Supply, SupplyHole,
+    BearingGeometry as HdGeometry, BearingProblem, Cavitation, CentreVelocitySolution, FillHistory, FilmField,
+    GridSettings, ReynoldsSolver, Speeds as HdSpeeds, Supply, SupplyHole,
 };
 use crate::physics::short_bearing::{quasi_steady, side_flow as short_bearing_side_flow, wedge_speed, BearingGeometry};
 use crate::registry::BlockType;
@@ -505,7 +505,14 @@ impl BlockSpec for JournalBearingSpec {
                 };
                 problem.grid = GridSettings { n_theta: n_theta as usize, n_z: n_z as usize, use_symmetry: true };
                 let solver = ReynoldsSolver::new(problem).map_err(|e| BuildError::param("hd_grid", e.to_string()))?;
-                Model::Hd(Box::new(HdModel { film, solver, viscosity, warm: None }))
+                Model::Hd(Box::new(HdModel {
+                    film,
+                    solver,
+                    viscosity,
+                    warm: None,
+                    accepted_fill: None,
+                    trial_fills: Vec::new(),
+                }))
             }
         };
         let o = |n: &str| interface.output(n);
@@ -658,6 +665,50 @@ struct HdModel {
     viscosity: f64,
     /// The last solution, warm start of the next solve.
     warm: Option<CentreVelocitySolution>,
+    /// Transient JFO film: the film of the last accepted step (time, film), the history of
+    /// the next step's solves.
+    accepted_fill: Option<(f64, FilmField)>,
+    /// Transient JFO film: the films evaluated since the last accepted step, by time (the
+    /// step start, then the Heun predictor at the step end); `end_step` promotes the one at
+    /// the step's start time.
+    trial_fills: Vec<(f64, FilmField)>,
+}
+
+/// The fill history of a solve at `time`: the latest film before it, among the films of the
+/// current step (`trials`: the Heun predictor at the step end takes the step start's) and the
+/// last accepted one. `None` (a quasi-steady solve) at the first evaluation of a run.
+fn fill_history<'a>(
+    trials: &'a [(f64, FilmField)],
+    accepted: &'a Option<(f64, FilmField)>,
+    time: f64,
+) -> Option<FillHistory<'a>> {
+    trials
+        .iter()
+        .chain(accepted.iter())
+        .filter(|(t, _)| *t < time)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(t, field)| FillHistory { field, dt: time - t })
+}
+
+impl HdModel {
+    /// Keep the film evaluated at `time` (replacing one at the same time).
+    fn record_fill(&mut self, time: f64, field: &FilmField) {
+        if self.solver.problem().cavitation != Cavitation::MassConserving {
+            return;
+        }
+        match self.trial_fills.iter_mut().find(|(t, _)| t.to_bits() == time.to_bits()) {
+            Some(slot) => slot.1.clone_from(field),
+            None => self.trial_fills.push((time, field.clone())),
+        }
+    }
+
+    /// The step that started at `time` is accepted: its start film is the history from now on.
+    fn accept_fill(&mut self, time: f64) {
+        if let Some(i) = self.trial_fills.iter().position(|(t, _)| t.to_bits() == time.to_bits()) {
+            self.accepted_fill = Some(self.trial_fills.swap_remove(i));
+        }
+        self.trial_fills.clear();
+    }
 }
 
 /// Output indices, looked up once.
@@ -871,16 +922,29 @@ impl JournalBearing {
                 let film_load = [load[0] - fc[0], load[1] - fc[1]];
                 let load_h =
                     [film_load[0] * cos_h + film_load[1] * sin_h, -film_load[0] * sin_h + film_load[1] * cos_h];
+                let hd = &mut **hd;
+                let flooded;
+                let mut history = fill_history(&hd.trial_fills, &hd.accepted_fill, ctx.time);
+                if history.is_none() && hd.solver.problem().cavitation == Cavitation::MassConserving {
+                    // The first evaluation of a run: the bearing was flooded a step earlier.
+                    flooded = hd.solver.flooded_field();
+                    history = Some(FillHistory { field: &flooded, dt: ctx.step_time });
+                }
                 let cv = hd
                     .solver
-                    .solve_centre_velocity(
+                    .solve_centre_velocity_transient(
                         magnitude,
                         big_psi - housing_angle,
                         HdSpeeds { journal: omega_j, housing: omega_h },
                         load_h,
                         hd.warm.as_ref(),
+                        history,
                     )
                     .map_err(err)?;
+                if std::env::var("H18_BLOCK").is_ok() {
+                    eprintln!("B {} cyc {} step {} t {:.6} eps {:.4} psi {:.3} edot {:.3e} psidot {:.2} npos {} W {:.0} pmax {:.3e}", self.name, ctx.cycle, ctx.step, ctx.time, magnitude, big_psi, cv.eccentricity_rate, cv.line_of_centres_rate, cv.solution.field.pressures().iter().filter(|&&p| p > 0.0).count(), load_h[0].hypot(load_h[1]), cv.solution.peak.pressure);
+                }
+                hd.record_fill(ctx.time, &cv.solution.field);
                 let eps_dot = cv.eccentricity_rate / c;
                 let big_psi_dot = cv.line_of_centres_rate + omega_h;
                 let rate = [
@@ -1101,6 +1165,9 @@ impl Block for JournalBearing {
                 x[0] = start[0];
                 x[1] = start[1];
             }
+        }
+        if let Model::Hd(hd) = &mut self.model {
+            hd.accept_fill(ctx.time);
         }
         if let Model::Map { .. } | Model::Hd(_) = self.model {
             let m = x[0].hypot(x[1]);

@@ -32,7 +32,9 @@ use std::f64::consts::PI;
 use super::grid::{self, Layout, Node};
 use super::kernel::{self, Work};
 use super::outputs::FilmSolution;
-use super::{BearingProblem, Cavitation, FilmField, JournalState, ReynoldsError, ReynoldsSolver, Speeds, Supply};
+use super::{
+    BearingProblem, Cavitation, FillHistory, FilmField, JournalState, ReynoldsError, ReynoldsSolver, Speeds, Supply,
+};
 
 /// The journal position at which the film carries a load.
 #[derive(Clone, Debug, PartialEq)]
@@ -353,6 +355,23 @@ impl ReynoldsSolver {
         load: [f64; 2],
         start: Option<&CentreVelocitySolution>,
     ) -> Result<CentreVelocitySolution, ReynoldsError> {
+        self.solve_centre_velocity_transient(eccentricity_ratio, line_of_centres_angle, speeds, load, start, None)
+    }
+
+    /// [`ReynoldsSolver::solve_centre_velocity`] for a transient mass-conserving film: the fill
+    /// of the previous accepted time step (`history`) enters the time derivative of the film
+    /// content (module documentation of [`super`], "Transient fill"); the centre velocity is
+    /// still the unknown that balances the load. `None` (or a cavitation model other than the
+    /// mass-conserving one) is the quasi-steady solve.
+    pub fn solve_centre_velocity_transient(
+        &mut self,
+        eccentricity_ratio: f64,
+        line_of_centres_angle: f64,
+        speeds: Speeds,
+        load: [f64; 2],
+        start: Option<&CentreVelocitySolution>,
+        history: Option<FillHistory<'_>>,
+    ) -> Result<CentreVelocitySolution, ReynoldsError> {
         if !(load[0].is_finite() && load[1].is_finite()) {
             return Err(ReynoldsError::InvalidInput(format!("load must be finite, got {load:?}")));
         }
@@ -388,11 +407,14 @@ impl ReynoldsSolver {
                 Some(sol) => sol,
                 None => {
                     film_solves += 1;
-                    self.solve(&state, field.as_ref())?
+                    self.solve_transient(&state, field.as_ref(), history.as_ref())?
                 }
             };
             let r = [sol.force[0] + load[0], sol.force[1] + load[1]];
             let residual = r[0].hypot(r[1]) / scale;
+            if std::env::var("H18_DEBUG").is_ok() {
+                eprintln!("it {iterations} eps {eccentricity_ratio:.4} v {v:?} F {:?} load {load:?} res {residual:.3e} hist {:?} npos {}", sol.force, history.as_ref().map(|h| h.dt), sol.field.pressure.iter().filter(|&&p| p > 0.0).count());
+            }
             if residual <= settings.force_tolerance {
                 let centre_velocity = state.centre_velocity(self.problem.geometry.radial_clearance);
                 return Ok(CentreVelocitySolution {
@@ -420,7 +442,7 @@ impl ReynoldsSolver {
             // Unit-velocity sensitivities with the current cavitated set held at zero.
             let mut jac = [[0.0; 2]; 2];
             for (m, unit) in unit_fields.iter_mut().enumerate() {
-                self.unit_velocity_nodes(m, &mut linear_nodes);
+                self.unit_velocity_nodes(m, eccentricity_ratio, &mut linear_nodes);
                 linear_solves += 1;
                 self.solve_linear(&linear_nodes, unit)?;
                 let f = film_force(&self.layout, &self.work, radius, unit);
@@ -451,6 +473,7 @@ impl ReynoldsSolver {
                     dv,
                     residual,
                     field.as_ref(),
+                    history.as_ref(),
                     &mut film_solves,
                 )?;
                 v = v_next;
@@ -490,6 +513,7 @@ impl ReynoldsSolver {
         dv: [f64; 2],
         residual: f64,
         field: Option<&FilmField>,
+        history: Option<&FillHistory<'_>>,
         film_solves: &mut usize,
     ) -> Result<([f64; 2], FilmSolution), ReynoldsError> {
         let solves = std::cell::Cell::new(0usize);
@@ -502,7 +526,7 @@ impl ReynoldsSolver {
                 speeds: step.speeds,
             };
             solves.set(solves.get() + 1);
-            let sol = solver.solve(&state, field)?;
+            let sol = solver.solve_transient(&state, field, history)?;
             let r = [(sol.force[0] + step.load[0]) / step.scale, (sol.force[1] + step.load[1]) / step.scale];
             Ok::<(FilmSolution, [f64; 2]), ReynoldsError>((sol, r))
         };
@@ -551,13 +575,17 @@ impl ReynoldsSolver {
 
     /// Coefficients of the linear problem for a unit centre velocity (`which` 0: `e_dot = 1`
     /// m/s, 1: `psi_dot = 1` rad/s), with supply, edge and currently cavitated nodes at zero
-    /// (none cavitated when no node carries pressure).
-    fn unit_velocity_nodes(&self, which: usize, out: &mut Vec<Node>) {
+    /// (none cavitated when no node carries pressure). After a transient solve the unit
+    /// `psi_dot` is the squeeze `e sin alpha` at a fixed housing angle (the Couette flux is at
+    /// the housing's mean velocity, independent of `psi_dot`); after a quasi-steady one it is
+    /// the change of `U_m` by `-R`.
+    fn unit_velocity_nodes(&self, which: usize, eccentricity_ratio: f64, out: &mut Vec<Node>) {
         let layout = &self.layout;
         let work = &self.work;
         let n = layout.n_theta;
         let radius = self.problem.geometry.radius;
         let rda = radius * layout.d_alpha;
+        let eccentricity = eccentricity_ratio * self.problem.geometry.radial_clearance;
         // With no pressurised node (a journal at rest, no squeeze yet) freezing the cavitated
         // set would leave no sensitivity: the first step then uses the full-film one.
         let cavitating = self.problem.cavitation != Cavitation::FullFilm && work.p.iter().any(|&p| p > 0.0);
@@ -576,6 +604,8 @@ impl ReynoldsSolver {
                 let h_west = work.cols[if i == 0 { n - 1 } else { i - 1 }].h_east;
                 let source = if which == 0 {
                     -rda * width * col.cos_alpha
+                } else if work.history_dt.is_some() {
+                    -eccentricity * rda * width * col.sin_alpha
                 } else {
                     // psi_dot = 1 is U_m = -R: b = U_m dz (h_w - h_e).
                     -radius * width * (h_west - col.h_east)

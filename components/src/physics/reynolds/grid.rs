@@ -55,6 +55,7 @@ pub(crate) struct Column {
     pub cos_theta: f64,
     pub sin_theta: f64,
     pub cos_alpha: f64,
+    pub sin_alpha: f64,
     /// Film thickness at the node and at its east face (`alpha + d_alpha/2`), m.
     pub h: f64,
     pub h_east: f64,
@@ -270,12 +271,14 @@ pub(crate) fn columns(problem: &BearingProblem, layout: &Layout, state: &Journal
         let [(cos_i, sin_i), (cos_f, sin_f)] = layout.column_trig[i];
         let cos_alpha = cos_a0 * cos_i - sin_a0 * sin_i;
         let cos_alpha_east = cos_a0 * cos_f - sin_a0 * sin_f;
+        let sin_alpha = sin_a0 * cos_i + cos_a0 * sin_i;
         let h = c * (1.0 + eps * cos_alpha);
         out.push(Column {
             alpha: theta0 - theta_max + i as f64 * layout.d_alpha,
             cos_theta: cos_t0 * cos_i - sin_t0 * sin_i,
             sin_theta: sin_t0 * cos_i + cos_t0 * sin_i,
             cos_alpha,
+            sin_alpha,
             h,
             h_east: c * (1.0 + eps * cos_alpha_east),
             inv_h: 1.0 / h,
@@ -364,6 +367,54 @@ pub(crate) fn assemble_nodes(
                 (-couette_west + squeeze, -couette_east)
             };
             out.push(Node::normalised(gw, ge, gs, gn, c_theta, c_up));
+        }
+    }
+}
+
+/// Assemble the coefficients of a transient mass-conserving step in the housing frame (module
+/// documentation of [`super`], "Transient fill"): the Couette flux at the mean surface velocity
+/// relative to the housing `mean_velocity`, the squeeze `dh/dt` of each column `squeeze` (at a
+/// fixed housing angle), and the history term `h dA / dt` on the node's own fill with
+/// `h dA fill_old / dt` on the right-hand side.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn assemble_nodes_transient(
+    radius: f64,
+    layout: &Layout,
+    cols: &[Column],
+    faces: &[[f64; 2]],
+    mean_velocity: f64,
+    squeeze: &[f64],
+    fill_old: &[f64],
+    dt: f64,
+    out: &mut Vec<Node>,
+) {
+    let n = layout.n_theta;
+    let rda = radius * layout.d_alpha;
+    out.clear();
+    for j in 0..layout.n_rows {
+        let width = layout.row_width[j];
+        for i in 0..n {
+            let k = j * n + i;
+            if let Some(value) = layout.fixed[k] {
+                out.push(Node { source: value, a_p: 1.0, ..Node::default() });
+                continue;
+            }
+            let col = &cols[i];
+            let (gw, ge, gs, gn) = node_conductances(layout, faces, i, j);
+            let h_west = cols[if i == 0 { n - 1 } else { i - 1 }].h_east;
+            let couette_east = mean_velocity * width * col.h_east;
+            let couette_west = mean_velocity * width * h_west;
+            let area = rda * width;
+            let storage = col.h * area / dt;
+            let own = squeeze[i] * area + storage;
+            let (c_theta, c_up) = if mean_velocity >= 0.0 {
+                (couette_east + own, couette_west)
+            } else {
+                (-couette_west + own, -couette_east)
+            };
+            let mut node = Node::normalised(gw, ge, gs, gn, c_theta, c_up);
+            node.source += storage * fill_old[k] / node.a_p;
+            out.push(node);
         }
     }
 }

@@ -5,7 +5,9 @@
 use std::f64::consts::PI;
 
 use super::grid::{self, Column, Layout, Node};
-use super::{BearingProblem, Cavitation, Convergence, FilmField, JournalState, PressureViscosity, ReynoldsError};
+use super::{
+    BearingProblem, Cavitation, Convergence, FillHistory, FilmField, JournalState, PressureViscosity, ReynoldsError,
+};
 
 /// Work arrays and the state of the last solve.
 #[derive(Clone, Debug, Default)]
@@ -21,8 +23,15 @@ pub(crate) struct Work {
     pub fill: Vec<f64>,
     /// Housing angle of column 0 in the last solve.
     pub first_column_angle: f64,
-    /// `U_m` of the last solve, m/s.
+    /// `U_m` of the last solve (the mean surface velocity relative to the housing for a
+    /// transient solve), m/s.
     pub mean_velocity: f64,
+    /// Transient solve: the previous fill remapped onto the grid, per node.
+    pub fill_old: Vec<f64>,
+    /// Transient solve: `dh/dt` at a fixed housing angle, per column, m/s.
+    pub squeeze: Vec<f64>,
+    /// Transient solve: the time step of the history, s (`None` for a quasi-steady solve).
+    pub history_dt: Option<f64>,
 }
 
 impl Work {
@@ -38,6 +47,9 @@ impl Work {
             fill: vec![1.0; n],
             first_column_angle: 0.0,
             mean_velocity: 0.0,
+            fill_old: Vec::new(),
+            squeeze: Vec::new(),
+            history_dt: None,
         }
     }
 
@@ -238,8 +250,25 @@ pub(crate) fn solve(
     work: &mut Work,
     state: &JournalState,
     warm: Option<&FilmField>,
+    history: Option<&FillHistory<'_>>,
 ) -> Result<Convergence, ReynoldsError> {
     let n_nodes = layout.len();
+    let history = history.filter(|_| problem.cavitation == Cavitation::MassConserving);
+    if let Some(h) = history {
+        let field = h.field;
+        if field.n_theta != layout.n_theta || field.n_rows != layout.n_rows || field.mirrored != layout.mirrored {
+            return Err(ReynoldsError::InvalidInput(format!(
+                "fill history field is {}x{} (mirrored: {}), the grid is {}x{} (mirrored: {})",
+                field.n_theta, field.n_rows, field.mirrored, layout.n_theta, layout.n_rows, layout.mirrored
+            )));
+        }
+        if !(h.dt.is_finite() && h.dt > 0.0) {
+            return Err(ReynoldsError::InvalidInput(format!(
+                "fill history time step must be finite and positive, got {} s",
+                h.dt
+            )));
+        }
+    }
     match warm {
         Some(field) => {
             if field.n_theta != layout.n_theta || field.n_rows != layout.n_rows || field.mirrored != layout.mirrored {
@@ -278,10 +307,21 @@ pub(crate) fn solve(
     } else {
         work.mu.fill(mu0);
     }
-    let u = state.mean_surface_velocity(radius);
+    let u = match history {
+        Some(_) => 0.5 * radius * (state.speeds.journal - state.speeds.housing),
+        None => state.mean_surface_velocity(radius),
+    };
     work.mean_velocity = u;
     grid::face_conductances(layout, &work.hc, &work.mu, !piezoviscous, &mut work.faces);
-    grid::assemble_nodes(radius, layout, &work.cols, &work.faces, u, state.eccentricity_rate, &mut work.nodes);
+    work.history_dt = history.map(|h| h.dt);
+    if let Some(h) = history {
+        remap_fill(layout, h.field, work.first_column_angle, &mut work.fill_old);
+        let e = state.eccentricity_ratio * problem.geometry.radial_clearance;
+        let (e_dot, psi_dot) = (state.eccentricity_rate, state.line_of_centres_rate);
+        work.squeeze.clear();
+        work.squeeze.extend(work.cols.iter().map(|col| e_dot * col.cos_alpha + e * psi_dot * col.sin_alpha));
+    }
+    assemble(radius, layout, work, u, state.eccentricity_rate);
 
     let settings = &problem.solver;
     let omega = settings.relaxation.unwrap_or_else(|| optimal_relaxation(problem, layout));
@@ -333,7 +373,11 @@ pub(crate) fn solve(
             };
             viscosity_updates += 1;
             grid::face_conductances(layout, &work.hc, &work.mu, false, &mut work.faces);
-            grid::refresh_conductances(layout, &work.faces, &mut work.nodes);
+            if work.history_dt.is_some() {
+                assemble(radius, layout, work, u, state.eccentricity_rate);
+            } else {
+                grid::refresh_conductances(layout, &work.faces, &mut work.nodes);
+            }
             if converged && change <= settings.viscosity_tolerance {
                 break;
             }
@@ -354,6 +398,64 @@ pub(crate) fn solve(
     }
     extend_fill_to_edges(layout, work);
     Ok(Convergence { sweeps, residual: last_residual, viscosity_updates, relaxation: omega })
+}
+
+/// Assemble the node coefficients of the state in `work`: quasi-steady, or transient when
+/// `work.history_dt` is set (then `work.fill_old` and `work.squeeze` are filled).
+fn assemble(radius: f64, layout: &Layout, work: &mut Work, mean_velocity: f64, eccentricity_rate: f64) {
+    match work.history_dt {
+        Some(dt) => grid::assemble_nodes_transient(
+            radius,
+            layout,
+            &work.cols,
+            &work.faces,
+            mean_velocity,
+            &work.squeeze,
+            &work.fill_old,
+            dt,
+            &mut work.nodes,
+        ),
+        None => grid::assemble_nodes(
+            radius,
+            layout,
+            &work.cols,
+            &work.faces,
+            mean_velocity,
+            eccentricity_rate,
+            &mut work.nodes,
+        ),
+    }
+}
+
+/// The fill of a previous step (`old`, stored on its own grid, whose column 0 sat at housing
+/// angle `old.first_column_angle`) at the housing angles of the current grid (column 0 at
+/// `first_column_angle`): periodic linear interpolation by the turn of the grid, which is the
+/// change of the line-of-centres angle when the grid turns with it and zero when it is fixed in
+/// the housing (a supply hole; then the copy is exact). Linear interpolation keeps the fill
+/// in [0, 1].
+fn remap_fill(layout: &Layout, old: &FilmField, first_column_angle: f64, out: &mut Vec<f64>) {
+    let n = layout.n_theta;
+    out.clear();
+    let turn = first_column_angle - old.first_column_angle;
+    let shift = (turn / layout.d_alpha).rem_euclid(n as f64);
+    let whole = shift.floor();
+    let frac = shift - whole;
+    let offset = (whole as usize) % n;
+    if frac == 0.0 {
+        for j in 0..layout.n_rows {
+            let row = &old.fill[j * n..(j + 1) * n];
+            out.extend((0..n).map(|i| row[(i + offset) % n]));
+        }
+        return;
+    }
+    for j in 0..layout.n_rows {
+        let row = &old.fill[j * n..(j + 1) * n];
+        out.extend((0..n).map(|i| {
+            let i0 = (i + offset) % n;
+            let i1 = if i0 + 1 == n { 0 } else { i0 + 1 };
+            (1.0 - frac) * row[i0] + frac * row[i1]
+        }));
+    }
 }
 
 /// Fill fraction of a Swift-Stieber film after the solve: full where the pressure is positive,

@@ -158,6 +158,8 @@ mod kernel;
 mod outputs;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod transient_tests;
 
 pub use equilibrium::{CentreVelocitySolution, LoadEquilibrium};
 pub use outputs::{FilmSolution, PeakPressure, RaimondiBoydVariables};
@@ -520,6 +522,18 @@ impl FilmField {
     }
 }
 
+/// The fill fraction of the previous accepted time step, for a transient mass-conserving solve
+/// (module documentation, "Transient fill").
+#[derive(Clone, Copy, Debug)]
+pub struct FillHistory<'a> {
+    /// The film of the previous accepted step of this solver (same grid): its fill fractions,
+    /// and the housing angle of its first column ([`FilmField::column_angle`]), by which the
+    /// fill is remapped onto the current grid.
+    pub field: &'a FilmField,
+    /// Time from that step to the one solved, s (> 0).
+    pub dt: f64,
+}
+
 /// Film solver errors.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ReynoldsError {
@@ -593,11 +607,39 @@ impl ReynoldsSolver {
         &self.problem
     }
 
+    /// A field of this solver's grid with ambient pressure and a full film (fill 1): the
+    /// history of a flooded bearing, for the first step of a transient mass-conserving run.
+    pub fn flooded_field(&self) -> FilmField {
+        let n = self.layout.len();
+        FilmField {
+            n_theta: self.layout.n_theta,
+            n_rows: self.layout.n_rows,
+            first_column_angle: 0.0,
+            row_z: self.layout.row_z.clone(),
+            mirrored: self.layout.mirrored,
+            pressure: vec![0.0; n],
+            fill: vec![1.0; n],
+        }
+    }
+
     /// Solve the film for a journal state. `warm` is a previous field of this solver (same
     /// grid) to start from; `None` starts from ambient pressure and a full film.
     pub fn solve(&mut self, state: &JournalState, warm: Option<&FilmField>) -> Result<FilmSolution, ReynoldsError> {
+        self.solve_transient(state, warm, None)
+    }
+
+    /// Solve the film for a journal state with the fill fraction of the previous accepted time
+    /// step (`history`; module documentation, "Transient fill"). Only the mass-conserving model
+    /// has a fill that carries history; the other models ignore it, and `None` is the
+    /// quasi-steady [`ReynoldsSolver::solve`].
+    pub fn solve_transient(
+        &mut self,
+        state: &JournalState,
+        warm: Option<&FilmField>,
+        history: Option<&FillHistory<'_>>,
+    ) -> Result<FilmSolution, ReynoldsError> {
         validate_state(state)?;
-        let convergence = kernel::solve(&self.problem, &self.layout, &mut self.work, state, warm)?;
+        let convergence = kernel::solve(&self.problem, &self.layout, &mut self.work, state, warm, history)?;
         let solution = outputs::evaluate(&self.problem, &self.layout, &self.work, state, convergence);
         if solution.is_finite() {
             Ok(solution)

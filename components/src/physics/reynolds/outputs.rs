@@ -293,7 +293,14 @@ pub(crate) fn evaluate(
                 u * width * cols[i].h_east * (if u >= 0.0 { fill[k] } else { fill[ke] }) - faces[k][0] * (p[ke] - p[k]);
             let west = u * width * cols[iw].h_east * (if u >= 0.0 { fill[kw] } else { fill[k] })
                 - faces[kw][0] * (p[k] - p[kw]);
-            let mut out = east - west + state.eccentricity_rate * rda * width * cols[i].cos_alpha * fill[k];
+            let mut out = match work.history_dt {
+                // Transient: the squeeze at a fixed housing angle and the change of content.
+                Some(dt) => {
+                    east - west
+                        + rda * width * (work.squeeze[i] * fill[k] + cols[i].h * (fill[k] - work.fill_old[k]) / dt)
+                }
+                None => east - west + state.eccentricity_rate * rda * width * cols[i].cos_alpha * fill[k],
+            };
             if j + 1 < layout.n_rows {
                 out += faces[k][1] * (p[k] - p[k + n]);
             }
