@@ -16,12 +16,19 @@
 //!   load (001 ch 5.1.2). Friction power = shear + squeeze + contact (001 ch 5.1.3, 002 eqs
 //!   11-13).
 //! - `hd`: the 2D Reynolds equation on the unwrapped film (000 eq 4; `physics::reynolds`), with
-//!   mass-conserving JFO (Elrod-Adams complementarity) or Swift-Stieber cavitation and an
-//!   ambient or pressurised supply on the maximum-film line: the journal centre is a state whose
-//!   velocity is found each step from load equilibrium (the film force at that velocity equals
-//!   the load less what the asperities carry); friction from the shear field with the
-//!   pressure-gradient term (000 eq 13), fractional-film shear in the cavitated zone. Each solve
-//!   is warm-started from the last.
+//!   mass-conserving JFO (Elrod-Adams complementarity, the default) or Swift-Stieber cavitation
+//!   and a feed (circumferential groove, hole fixed in the shell, or an ambient or pressurised
+//!   line on the maximum film): the journal centre is a state whose velocity is found each step
+//!   from load equilibrium (the film force at that velocity equals the load less what the
+//!   asperities carry); friction from the shear field with the pressure-gradient term (000 eq
+//!   13), fractional-film shear in the cavitated zone. Each solve is warm-started from the last.
+//!   The JFO film is transient: its fill fraction is carried from step to step. With the
+//!   simulator's Heun scheme a step evaluates at its start (the accepted state, recorded in the
+//!   traces) and at the predicted end; both take the fill of the last accepted step start as
+//!   history (the predictor the current step start's, `dt` the step), and `end_step` promotes
+//!   the step start's film to the accepted history. The first evaluation of a run starts from
+//!   a flooded film (fill 1 one step earlier): the quasi-steady JFO film can have no velocity
+//!   that balances the load (docs/validation.md).
 //!
 //! Film temperature (`thermal:`, every film fidelity): `model: none` (the default) runs the film
 //! at the `oil_temperature` input; `model: heat_balance` at an effective film temperature above
@@ -85,15 +92,16 @@ pub enum Fidelity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CavitationModel {
-    /// Swift-Stieber (Reynolds) condition, p >= 0: the default for dynamic loads, where its
-    /// centre-velocity solve is robust from any start.
-    #[default]
+    /// Swift-Stieber (Reynolds) condition, p >= 0: not mass conserving, no fill history.
     SwiftStieber,
-    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), quasi-steady in
-    /// the line-of-centres frame. Under engine loads its film force can be multivalued in the
-    /// centre velocity (two quasi-steady fill solutions; the MD13 big end at 42 deg,
-    /// docs/validation.md), leaving no velocity that balances the load; the error then names
-    /// the bearing, angle and residual.
+    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), the default: a
+    /// transient film whose fill fraction is carried from step to step (the fill of the last
+    /// accepted step enters `d(theta h)/dt`, `physics::reynolds` "Transient fill"), so the
+    /// history picks the film branch. A mass-conserving film lives on its feed: give the
+    /// bearing its supply (`supply_groove_width` or `supply_hole_diameter` with
+    /// `supply_pressure`); without one only Raimondi and Boyd's ambient line on the maximum
+    /// film feeds it, and a bearing whose line of centres whirls at half speed starves.
+    #[default]
     Jfo,
 }
 
@@ -205,7 +213,8 @@ pub struct JournalBearingSpec {
     /// closed-form approximation) or `hd_table` (finite length, from the hd solver).
     #[serde(default)]
     pub mobility: Mobility,
-    /// Cavitation of the `hd` fidelity: `swift_stieber` (default) or `jfo` (mass-conserving).
+    /// Cavitation of the `hd` fidelity: `jfo` (default: mass-conserving, transient fill) or
+    /// `swift_stieber`.
     #[serde(default)]
     pub cavitation: CavitationModel,
     /// Grid of the `hd` fidelity: [circumferential nodes, axial intervals]. Default [48, 8].
@@ -940,10 +949,19 @@ impl JournalBearing {
                         hd.warm.as_ref(),
                         history,
                     )
-                    .map_err(err)?;
-                if std::env::var("H18_BLOCK").is_ok() {
-                    eprintln!("B {} cyc {} step {} t {:.6} eps {:.4} psi {:.3} edot {:.3e} psidot {:.2} npos {} W {:.0} pmax {:.3e}", self.name, ctx.cycle, ctx.step, ctx.time, magnitude, big_psi, cv.eccentricity_rate, cv.line_of_centres_rate, cv.solution.field.pressures().iter().filter(|&&p| p > 0.0).count(), load_h[0].hypot(load_h[1]), cv.solution.peak.pressure);
-                }
+                    .map_err(|e| {
+                        let fed = !matches!(hd.solver.problem().supply, Supply::MaxFilmLine { .. });
+                        if hd.solver.problem().cavitation == Cavitation::MassConserving && !fed {
+                            BlockError::new(format!(
+                                "{e}; the mass-conserving (jfo) film has no oil feed but Raimondi and Boyd's supply \
+                                 line on the maximum film, which starves it when the line of centres \
+                                 whirls: give the bearing its feed (supply_groove_width or supply_hole_diameter \
+                                 with supply_pressure)"
+                            ))
+                        } else {
+                            err(e)
+                        }
+                    })?;
                 hd.record_fill(ctx.time, &cv.solution.field);
                 let eps_dot = cv.eccentricity_rate / c;
                 let big_psi_dot = cv.line_of_centres_rate + omega_h;

@@ -412,9 +412,6 @@ impl ReynoldsSolver {
             };
             let r = [sol.force[0] + load[0], sol.force[1] + load[1]];
             let residual = r[0].hypot(r[1]) / scale;
-            if std::env::var("H18_DEBUG").is_ok() {
-                eprintln!("it {iterations} eps {eccentricity_ratio:.4} v {v:?} F {:?} load {load:?} res {residual:.3e} hist {:?} npos {}", sol.force, history.as_ref().map(|h| h.dt), sol.field.pressure.iter().filter(|&&p| p > 0.0).count());
-            }
             if residual <= settings.force_tolerance {
                 let centre_velocity = state.centre_velocity(self.problem.geometry.radial_clearance);
                 return Ok(CentreVelocitySolution {

@@ -71,11 +71,54 @@
 //!   node the local complementarity problem is solved exactly (pressure with `theta = 1` if
 //!   that is non-negative, else `p = 0` and `theta` from the mass balance), pressure
 //!   over-relaxed, sweeping in the direction of `U_m` so the upwind fill is transported in
-//!   one sweep. With a centre velocity the fill field is taken as steady in the frame of the
-//!   line of centres (`d(theta h)/dt = theta dh/dt`): quasi-steady, like the Swift-Stieber and
-//!   mobility treatments; a transient fill history is left to a time-stepping caller.
-//!   A mass-conserving film needs an oil supply: with none, the steady problem has no unique
-//!   solution, and the solver returns an error.
+//!   one sweep. Without a history ([`ReynoldsSolver::solve`]) the fill field is taken as steady
+//!   in the frame of the line of centres (`d(theta h)/dt = theta dh/dt`): quasi-steady, like
+//!   the Swift-Stieber and mobility treatments. With the fill of the previous time step
+//!   ([`FillHistory`], [`ReynoldsSolver::solve_transient`]) the film is transient: see
+//!   "Transient fill". A mass-conserving film needs an oil supply: with none, the steady
+//!   problem has no unique solution, and the solver returns an error.
+//!
+//! # Transient fill ([`FillHistory`])
+//!
+//! A dynamically loaded mass-conserving film remembers where it was cavitated: the quasi-steady
+//! film above can have two fill solutions at one centre velocity (the MD13 big end at 42 deg
+//! crank carries 4.27 kN up to `psi_dot = 43.15` rad/s and 5.42 kN from 43.20 rad/s, with the
+//! load in the gap), so only the history picks the branch. The transient solve writes the JFO
+//! equation in the housing frame, where the film content is stored (Ausas, Jai and Buscaglia
+//! 2009, ASME J. Tribol. 131:031702, eq 1 and its backward-Euler time discretisation):
+//!
+//! `d/dx(h^3/(12 mu) dp/dx) + d/dz(..) = U_h d(theta h)/dx + d(theta h)/dt|_x`,
+//! `U_h = R (omega_j - omega_h)/2`, `x = R theta` (housing angle),
+//!
+//! with the complementarity `p >= 0, 0 <= theta <= 1, p (1 - theta) = 0` as before. The time
+//! derivative is split `d(theta h)/dt = theta dh/dt + h d(theta)/dt` and
+//!
+//! - `dh/dt|_x = e_dot cos alpha + e psi_dot sin alpha` (from `h = c - e cos(theta - psi)`),
+//!   exact in the centre velocity `(e_dot, psi_dot)`: the **squeeze term, unknown**, linear in
+//!   the velocity, which stays the unknown found from load equilibrium each step
+//!   ([`ReynoldsSolver::solve_centre_velocity_transient`]);
+//! - `d(theta)/dt|_x = (theta - theta_old) / dt`, backward Euler: the **history term**, with
+//!   `theta_old` the fill of the previous accepted step at the same housing angle (known) and
+//!   `theta` the fill being solved for (unknown, in the complementarity).
+//!
+//! A control volume of area `A = R dalpha dz` then balances
+//! `sum g (p - p_nb) + U_h dz (h_e theta - h_w theta_up) + A (dh/dt + h/dt) theta = A h theta_old / dt`:
+//! the node's own-fill coefficient `c_theta` gains `A (dh/dt + h/dt)` and the right-hand side
+//! `A h theta_old / dt`, and the Ausas nonlinear Gauss-Seidel is unchanged (a node is full if
+//! its full-film pressure is non-negative, else `p = 0` and the mass balance gives `theta`).
+//! In the full film (`theta = theta_old = 1`) this is exactly the Reynolds equation with the
+//! squeeze of the quasi-steady solve; with the Couette flux at `U_h` (not `U_m`) the upwind
+//! direction no longer depends on the unknown `psi_dot`, which is what made the quasi-steady
+//! film force discontinuous near half-frequency whirl. The fill is stored on the grid, which
+//! turns with the line of centres (or is fixed in the housing with a supply hole): `theta_old`
+//! is remapped onto the current grid by periodic linear interpolation through the change of the
+//! housing angle of column 0 (the change of line-of-centres angle; zero, an exact copy, with a
+//! hole). A steady state (`e_dot = psi_dot = 0`, `theta = theta_old`) is a fixed point: the
+//! transient solve then returns the quasi-steady film, for any `dt`. Mass is conserved to the
+//! time discretisation: over a period of a prescribed orbit the mean supply flow equals the
+//! mean side flow to 0.5 % at 90 steps per period and 0.15 % at 360 (tests). The supply flow
+//! of a transient solve includes the change of content of the supply nodes' volumes. Swift-
+//! Stieber and full-film problems ignore a history (their pressure has no memory).
 //!
 //! # Iteration
 //!
