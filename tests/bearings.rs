@@ -131,26 +131,59 @@ fn the_bearing_command_prints_json() {
     assert!((v["sommerfeld"].as_f64().unwrap() / 0.121 - 1.0).abs() < 0.02);
 }
 
-/// JFO (mass-conserving) big end on the MD13 loads: at 42 deg crank of the first cycle the
-/// quasi-steady JFO film force of the cyl1 big end is discontinuous in the centre velocity
-/// (two film solutions coexist over a small velocity range, load capacity 4.27 kN and 5.42 kN
-/// at the same velocity; the load lies in the gap), so no centre velocity balances the load.
-/// The safeguarded iteration stops with an error that names the bearing, the crank angle and
-/// the residual instead of cycling to the iteration limit.
-#[test]
-fn jfo_big_end_without_a_quasi_steady_balance_is_a_named_error() {
+fn run_md13(overrides: &[&str]) -> tribograph::study::RunResult {
     use tribograph::model::{load, LoadOptions, ModelSource};
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("library/engines/volvo_md13.yaml");
-    let overrides = ["cyl1/big_end.fidelity=hd", "cyl1/big_end.cavitation=jfo", "simulation.master_slave=false"];
     let options =
         LoadOptions { overrides: overrides.iter().map(|s| s.to_string()).collect(), ..LoadOptions::default() };
     let model = load(&ModelSource::File(path), &options).unwrap();
     let op = model.operating_point.to_runtime();
-    let message = match tribograph::study::run(&model, op) {
-        Err(e) => e.to_string(),
-        Ok(_) => panic!("the JFO big end was expected to fail at 42 deg"),
-    };
-    assert!(message.contains("cyl1/big_end"), "{message}");
-    assert!(message.contains("crank angle 42.00 deg"), "{message}");
-    assert!(message.contains("centre velocity") && message.contains("residual"), "{message}");
+    tribograph::study::run(&model, op).unwrap_or_else(|e| panic!("{overrides:?}: {e}"))
+}
+
+/// Cycle extremes and mean of a trace column.
+fn trace_stats(r: &tribograph::study::RunResult, name: &str) -> (f64, f64, f64) {
+    let t = r.trace(name).unwrap_or_else(|| panic!("{name} not in the trace"));
+    let min = t.iter().cloned().fold(f64::INFINITY, f64::min);
+    let max = t.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    (min, max, t.iter().sum::<f64>() / t.len() as f64)
+}
+
+/// The MD13 cyl1 big end at 1200 rpm with the transient mass-conserving (JFO) film: the run
+/// that failed with the quasi-steady JFO film (at 42 deg crank its force has two branches at
+/// the same centre velocity, the load in the gap) completes, and on the same loads it is
+/// compared with Swift-Stieber (docs/validation.md). Printed with `--nocapture`.
+#[test]
+fn jfo_big_end_completes_on_the_md13_and_compares_with_swift_stieber() {
+    let base = ["cyl1/big_end.fidelity=hd", "simulation.step=1deg"];
+    let jfo = run_md13(&[base[0], base[1], "cyl1/big_end.cavitation=jfo"]);
+    let ss = run_md13(&[base[0], base[1], "cyl1/big_end.cavitation=swift_stieber"]);
+    assert!(jfo.summary.converged && ss.summary.converged, "{:?}", jfo.summary.warnings);
+    let mut rows = Vec::new();
+    for output in ["min_film_thickness", "friction_power", "peak_pressure"] {
+        let name = format!("cyl1/big_end.{output}");
+        let (a, b) = (trace_stats(&jfo, &name), trace_stats(&ss, &name));
+        println!(
+            "{output}: jfo min {:.4e} max {:.4e} mean {:.4e}; swift_stieber min {:.4e} max {:.4e} mean {:.4e}",
+            a.0, a.1, a.2, b.0, b.1, b.2
+        );
+        rows.push((a, b));
+    }
+    let (film, power, peak) = (rows[0], rows[1], rows[2]);
+    // Same loads, same bearing: the two cavitation models differ by where the film is
+    // ruptured and refilled, not by orders of magnitude.
+    assert!(film.0 .0 > 0.0 && film.0 .0 < 40e-6, "{film:?}");
+    assert!((film.0 .0 / film.1 .0 - 1.0).abs() < 0.5, "min film {film:?}");
+    assert!((power.0 .2 / power.1 .2 - 1.0).abs() < 0.3, "mean friction power {power:?}");
+    assert!((peak.0 .1 / peak.1 .1 - 1.0).abs() < 0.5, "peak pressure {peak:?}");
+}
+
+/// The transient JFO film is bit-identical for one and two threads (the seven mains fan out).
+#[test]
+fn jfo_mains_are_bit_identical_for_one_and_two_threads() {
+    let set = ["main*.fidelity=hd", "main*.cavitation=jfo", "simulation.step=2deg", "simulation.max_cycles=2"];
+    let one = run_md13(&[set[0], set[1], set[2], set[3], "simulation.threads=1"]);
+    let two = run_md13(&[set[0], set[1], set[2], set[3], "simulation.threads=2"]);
+    assert_eq!(one.raw.trace.len(), two.raw.trace.len());
+    assert!(one.raw.trace.iter().zip(&two.raw.trace).all(|(a, b)| a.to_bits() == b.to_bits()));
 }

@@ -111,15 +111,15 @@ fn steady_state_is_a_fixed_point_of_the_transient_film() {
         let quasi_steady = solver.solve_centre_velocity(eps, psi, SPEEDS, load, None).unwrap();
         let c = 43e-6;
         let flooded = solver.flooded_field();
-        for (history_field, dt) in
-            [(&eq.solution.field, 1e-4), (&eq.solution.field, 1e3), (&flooded, 1e6)]
-        {
+        for (history_field, dt) in [(&eq.solution.field, 1e-4), (&eq.solution.field, 1e3), (&flooded, 1e6)] {
             let history = FillHistory { field: history_field, dt };
             let cv = solver.solve_centre_velocity_transient(eps, psi, SPEEDS, load, None, Some(history)).unwrap();
             let speed = c * OMEGA;
             println!(
                 "{supply:?} dt {dt:.0e}: e_dot {:.2e} m/s (qs {:.2e}), psi_dot {:.2e} rad/s (qs {:.2e})",
-                cv.eccentricity_rate, quasi_steady.eccentricity_rate, cv.line_of_centres_rate,
+                cv.eccentricity_rate,
+                quasi_steady.eccentricity_rate,
+                cv.line_of_centres_rate,
                 quasi_steady.line_of_centres_rate
             );
             assert!((cv.eccentricity_rate - quasi_steady.eccentricity_rate).abs() < 1e-4 * speed);
