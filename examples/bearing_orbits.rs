@@ -1,10 +1,12 @@
 //! The bearing fidelities on the same dynamic loads: the MD13 at its operating point with the
-//! main and big-end bearings at `qss`, `map` (short-bearing and hd-table mobility) and `hd`,
+//! main and big-end bearings at `qss`, `map` (short-bearing and hd-table mobility) and `hd`
+//! (with the `cavitation` switch at both settings: `jfo`, the transient mass-conserving film,
+//! and `swift_stieber`; `--cavitation jfo` or `--cavitation swift_stieber` runs only that one),
 //! printing the cycle figures of `cyl1/big_end` and `main4` (minimum film, mean friction power,
 //! peak pressure) as the Markdown table of docs/validation.md, and writing their orbits
 //! (journal centre e/c over the cycle) to docs/img/orbit_big_end.svg and orbit_main4.svg.
 //!
-//! `cargo run --release --example bearing_orbits`
+//! `cargo run --release --example bearing_orbits [-- --cavitation jfo|swift_stieber]`
 
 use plotters::prelude::*;
 use tribograph::model::{load, LoadOptions, ModelSource, DEFAULT_MODEL};
@@ -27,20 +29,31 @@ fn main() {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let set = |fidelity: &str, mobility: Option<&str>| {
+    let args: Vec<String> = std::env::args().collect();
+    let only = args.iter().position(|a| a == "--cavitation").and_then(|i| args.get(i + 1)).map(String::as_str);
+    if let Some(c) = only {
+        if c != "jfo" && c != "swift_stieber" {
+            return Err(format!("--cavitation {c}: valid are jfo, swift_stieber").into());
+        }
+    }
+    let set = |fidelity: &str, option: Option<(&str, &str)>| {
         let mut v = vec![format!("main*.fidelity={fidelity}"), format!("cyl*/big_end.fidelity={fidelity}")];
-        if let Some(m) = mobility {
-            v.push(format!("main*.mobility={m}"));
-            v.push(format!("cyl*/big_end.mobility={m}"));
+        if let Some((key, value)) = option {
+            v.push(format!("main*.{key}={value}"));
+            v.push(format!("cyl*/big_end.{key}={value}"));
         }
         v
     };
-    let cases = [
+    let mut cases = vec![
         Case { label: "qss", overrides: set("qss", None) },
         Case { label: "map (short bearing)", overrides: set("map", None) },
-        Case { label: "map (hd table)", overrides: set("map", Some("hd_table")) },
-        Case { label: "hd (Swift-Stieber)", overrides: set("hd", None) },
+        Case { label: "map (hd table)", overrides: set("map", Some(("mobility", "hd_table"))) },
     ];
+    for (cavitation, label) in [("jfo", "hd (JFO)"), ("swift_stieber", "hd (Swift-Stieber)")] {
+        if only.is_none_or(|c| c == cavitation) {
+            cases.push(Case { label, overrides: set("hd", Some(("cavitation", cavitation))) });
+        }
+    }
     let bearings = ["cyl1/big_end", "main4"];
     let mut orbits: Vec<Vec<Orbit>> = vec![Vec::new(); bearings.len()];
     println!("| bearing | fidelity | min film (um) | at (deg) | mean friction power (W) | peak pressure (MPa) | cycles | run time (s) |");
@@ -103,7 +116,7 @@ fn plot_orbits(file: &std::path::Path, bearing: &str, orbits: &[Orbit]) -> Resul
         }),
         &BLACK,
     ))?;
-    let colours = [BLUE, RED, GREEN, MAGENTA];
+    let colours = [BLUE, RED, GREEN, MAGENTA, CYAN];
     for (k, (label, points)) in orbits.iter().enumerate() {
         let colour = colours[k % colours.len()];
         let mut closed = points.clone();
