@@ -1559,6 +1559,68 @@ pub(crate) mod tests {
         );
     }
 
+    /// The fill history of a JFO solve: a step's start takes the last accepted film, the Heun
+    /// predictor at the step end the step start's film, and nothing at or after the time solved.
+    #[test]
+    fn jfo_history_is_the_last_accepted_or_the_step_start_film() {
+        let geometry = HdGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
+        let mut problem = BearingProblem::plain(geometry, 0.01);
+        problem.cavitation = Cavitation::MassConserving;
+        let solver = ReynoldsSolver::new(problem).unwrap();
+        let (accepted_field, start_field) = (solver.flooded_field(), solver.flooded_field());
+        let h = 1e-4;
+        let accepted = Some((2.0 * h, accepted_field));
+        let trials = vec![(3.0 * h, start_field)];
+        let at_start = fill_history(&trials, &accepted, 3.0 * h).unwrap();
+        assert!(std::ptr::eq(at_start.field, &accepted.as_ref().unwrap().1));
+        assert!((at_start.dt - h).abs() < 1e-15);
+        let at_end = fill_history(&trials, &accepted, 4.0 * h).unwrap();
+        assert!(std::ptr::eq(at_end.field, &trials[0].1));
+        assert!((at_end.dt - h).abs() < 1e-15);
+        assert!(fill_history(&trials, &accepted, 2.0 * h).is_none());
+        assert!(fill_history(&[], &None, 0.0).is_none());
+    }
+
+    /// A JFO `hd` bearing stepped the way the simulator steps it (start evaluation, Heun
+    /// predictor at the step end, `end_step` accepting the step) under a steady load settles at
+    /// the steady mass-conserving Reynolds equilibrium: the fill history is a fixed point there.
+    #[test]
+    fn jfo_hd_under_heun_steps_settles_at_the_steady_equilibrium() {
+        let yaml = format!("type: journal_bearing\nfidelity: hd\ncavitation: jfo\nhd_grid: [24, 4]\n{GEOMETRY}");
+        let mut hd = build_with_oil(&yaml);
+        let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
+        let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+        let mut x = [0.0, -0.3];
+        let h = 2e-4;
+        for n in 0..300 {
+            let ctx = StepContext { time: n as f64 * h, step: n + 1, ..step(125.0) };
+            let _ = run_with_state(hd.as_mut(), &ctx, &x, &inputs);
+            let mut dx1 = [0.0; 2];
+            hd.derivatives(&ctx, &x, Inputs::new(&inputs, &offsets), &mut dx1).unwrap();
+            let x_pred = [x[0] + h * dx1[0], x[1] + h * dx1[1]];
+            let ctx2 = StepContext { time: ctx.time + h, ..ctx };
+            let _ = run_with_state(hd.as_mut(), &ctx2, &x_pred, &inputs);
+            let mut dx2 = [0.0; 2];
+            hd.derivatives(&ctx2, &x_pred, Inputs::new(&inputs, &offsets), &mut dx2).unwrap();
+            x[0] += 0.5 * h * (dx1[0] + dx2[0]);
+            x[1] += 0.5 * h * (dx1[1] + dx2[1]);
+            hd.end_step(&ctx, &mut x, Inputs::new(&inputs, &offsets)).unwrap();
+        }
+        let oil = crate::physics::oil::grade("SAE 15W-40").unwrap();
+        let geometry = HdGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
+        let mut problem = BearingProblem::plain(geometry, oil.viscosity(363.15));
+        problem.cavitation = Cavitation::MassConserving;
+        problem.grid = GridSettings { n_theta: 24, n_z: 4, use_symmetry: true };
+        let mut solver = ReynoldsSolver::new(problem).unwrap();
+        let eq = solver.solve_for_load([0.0, -20_000.0], HdSpeeds { journal: 125.0, housing: 0.0 }, None).unwrap();
+        let eps = x[0].hypot(x[1]);
+        assert!(
+            (eps - eq.solution.state.eccentricity_ratio).abs() < 2e-3,
+            "{eps} vs {}",
+            eq.solution.state.eccentricity_ratio
+        );
+    }
+
     /// Run a qss bearing under a steady load for `cycles` cycles of 720 steps (compute, then
     /// end_step, as the simulator does) and return the last step's outputs.
     fn run_cycles(block: &mut dyn Block, inputs: &[f64], cycles: usize) -> Vec<f64> {
