@@ -92,8 +92,6 @@ pub enum Fidelity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CavitationModel {
-    /// Swift-Stieber (Reynolds) condition, p >= 0: not mass conserving, no fill history.
-    SwiftStieber,
     /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), the default: a
     /// transient film whose fill fraction is carried from step to step (the fill of the last
     /// accepted step enters `d(theta h)/dt`, `physics::reynolds` "Transient fill"), so the
@@ -103,6 +101,8 @@ pub enum CavitationModel {
     /// film feeds it, and a bearing whose line of centres whirls at half speed starves.
     #[default]
     Jfo,
+    /// Swift-Stieber (Reynolds) condition, p >= 0: not mass conserving, no fill history.
+    SwiftStieber,
 }
 
 fn default_hd_grid() -> [u32; 2] {
