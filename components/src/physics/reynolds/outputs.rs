@@ -97,7 +97,9 @@ pub struct FilmSolution {
     pub sommerfeld: Option<f64>,
     /// Speed in the Sommerfeld number, `N = |U_m| / (pi R)`, rev/s.
     pub effective_speed: f64,
-    /// Mean surface velocity in the frame of the line of centres, `U_m`, m/s.
+    /// Mean surface velocity in the frame of the line of centres, `U_m`, m/s (of a transient
+    /// solve: relative to the housing, `U_h = R (omega_j - omega_h) / 2`, the frame it is
+    /// written in).
     pub mean_surface_velocity: f64,
     /// Iterations and residual.
     pub convergence: Convergence,
