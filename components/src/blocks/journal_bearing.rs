@@ -16,12 +16,19 @@
 //!   load (001 ch 5.1.2). Friction power = shear + squeeze + contact (001 ch 5.1.3, 002 eqs
 //!   11-13).
 //! - `hd`: the 2D Reynolds equation on the unwrapped film (000 eq 4; `physics::reynolds`), with
-//!   mass-conserving JFO (Elrod-Adams complementarity) or Swift-Stieber cavitation and an
-//!   ambient or pressurised supply on the maximum-film line: the journal centre is a state whose
-//!   velocity is found each step from load equilibrium (the film force at that velocity equals
-//!   the load less what the asperities carry); friction from the shear field with the
-//!   pressure-gradient term (000 eq 13), fractional-film shear in the cavitated zone. Each solve
-//!   is warm-started from the last.
+//!   mass-conserving JFO (Elrod-Adams complementarity, the default) or Swift-Stieber cavitation
+//!   and a feed (circumferential groove, hole fixed in the shell, or an ambient or pressurised
+//!   line on the maximum film): the journal centre is a state whose velocity is found each step
+//!   from load equilibrium (the film force at that velocity equals the load less what the
+//!   asperities carry); friction from the shear field with the pressure-gradient term (000 eq
+//!   13), fractional-film shear in the cavitated zone. Each solve is warm-started from the last.
+//!   The JFO film is transient: its fill fraction is carried from step to step. With the
+//!   simulator's Heun scheme a step evaluates at its start (the accepted state, recorded in the
+//!   traces) and at the predicted end; both take the fill of the last accepted step start as
+//!   history (the predictor the current step start's, `dt` the step), and `end_step` promotes
+//!   the step start's film to the accepted history. The first evaluation of a run starts from
+//!   a flooded film (fill 1 one step earlier): the quasi-steady JFO film can have no velocity
+//!   that balances the load (docs/validation.md).
 //!
 //! Film temperature (`thermal:`, every film fidelity): `model: none` (the default) runs the film
 //! at the `oil_temperature` input; `model: heat_balance` at an effective film temperature above
@@ -58,8 +65,8 @@ use crate::physics::mobility_table::HdMobilityTable;
 use crate::physics::oil::Oil;
 use crate::physics::piston_friction::sign;
 use crate::physics::reynolds::{
-    BearingGeometry as HdGeometry, BearingProblem, Cavitation, CentreVelocitySolution, GridSettings, ReynoldsSolver,
-    Speeds as HdSpeeds, Supply, SupplyHole,
+    BearingGeometry as HdGeometry, BearingProblem, Cavitation, CentreVelocitySolution, FillHistory, FilmField,
+    GridSettings, ReynoldsSolver, Speeds as HdSpeeds, Supply, SupplyHole,
 };
 use crate::physics::short_bearing::{quasi_steady, side_flow as short_bearing_side_flow, wedge_speed, BearingGeometry};
 use crate::registry::BlockType;
@@ -85,16 +92,17 @@ pub enum Fidelity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CavitationModel {
-    /// Swift-Stieber (Reynolds) condition, p >= 0: the default for dynamic loads, where its
-    /// centre-velocity solve is robust from any start.
+    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), the default: a
+    /// transient film whose fill fraction is carried from step to step (the fill of the last
+    /// accepted step enters `d(theta h)/dt`, `physics::reynolds` "Transient fill"), so the
+    /// history picks the film branch. A mass-conserving film lives on its feed: give the
+    /// bearing its supply (`supply_groove_width` or `supply_hole_diameter` with
+    /// `supply_pressure`); without one only Raimondi and Boyd's ambient line on the maximum
+    /// film feeds it, and a bearing whose line of centres whirls at half speed starves.
     #[default]
-    SwiftStieber,
-    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), quasi-steady in
-    /// the line-of-centres frame. Under engine loads its film force can be multivalued in the
-    /// centre velocity (two quasi-steady fill solutions; the MD13 big end at 42 deg,
-    /// docs/validation.md), leaving no velocity that balances the load; the error then names
-    /// the bearing, angle and residual.
     Jfo,
+    /// Swift-Stieber (Reynolds) condition, p >= 0: not mass conserving, no fill history.
+    SwiftStieber,
 }
 
 fn default_hd_grid() -> [u32; 2] {
@@ -205,7 +213,8 @@ pub struct JournalBearingSpec {
     /// closed-form approximation) or `hd_table` (finite length, from the hd solver).
     #[serde(default)]
     pub mobility: Mobility,
-    /// Cavitation of the `hd` fidelity: `swift_stieber` (default) or `jfo` (mass-conserving).
+    /// Cavitation of the `hd` fidelity: `jfo` (default: mass-conserving, transient fill) or
+    /// `swift_stieber`.
     #[serde(default)]
     pub cavitation: CavitationModel,
     /// Grid of the `hd` fidelity: [circumferential nodes, axial intervals]. Default [48, 8].
@@ -505,7 +514,14 @@ impl BlockSpec for JournalBearingSpec {
                 };
                 problem.grid = GridSettings { n_theta: n_theta as usize, n_z: n_z as usize, use_symmetry: true };
                 let solver = ReynoldsSolver::new(problem).map_err(|e| BuildError::param("hd_grid", e.to_string()))?;
-                Model::Hd(Box::new(HdModel { film, solver, viscosity, warm: None }))
+                Model::Hd(Box::new(HdModel {
+                    film,
+                    solver,
+                    viscosity,
+                    warm: None,
+                    accepted_fill: None,
+                    trial_fills: Vec::new(),
+                }))
             }
         };
         let o = |n: &str| interface.output(n);
@@ -734,6 +750,50 @@ struct HdModel {
     viscosity: f64,
     /// The last solution, warm start of the next solve.
     warm: Option<CentreVelocitySolution>,
+    /// Transient JFO film: the film of the last accepted step (time, film), the history of
+    /// the next step's solves.
+    accepted_fill: Option<(f64, FilmField)>,
+    /// Transient JFO film: the films evaluated since the last accepted step, by time (the
+    /// step start, then the Heun predictor at the step end); `end_step` promotes the one at
+    /// the step's start time.
+    trial_fills: Vec<(f64, FilmField)>,
+}
+
+/// The fill history of a solve at `time`: the latest film before it, among the films of the
+/// current step (`trials`: the Heun predictor at the step end takes the step start's) and the
+/// last accepted one. `None` (a quasi-steady solve) at the first evaluation of a run.
+fn fill_history<'a>(
+    trials: &'a [(f64, FilmField)],
+    accepted: &'a Option<(f64, FilmField)>,
+    time: f64,
+) -> Option<FillHistory<'a>> {
+    trials
+        .iter()
+        .chain(accepted.iter())
+        .filter(|(t, _)| *t < time)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(t, field)| FillHistory { field, dt: time - t })
+}
+
+impl HdModel {
+    /// Keep the film evaluated at `time` (replacing one at the same time).
+    fn record_fill(&mut self, time: f64, field: &FilmField) {
+        if self.solver.problem().cavitation != Cavitation::MassConserving {
+            return;
+        }
+        match self.trial_fills.iter_mut().find(|(t, _)| t.to_bits() == time.to_bits()) {
+            Some(slot) => slot.1.clone_from(field),
+            None => self.trial_fills.push((time, field.clone())),
+        }
+    }
+
+    /// The step that started at `time` is accepted: its start film is the history from now on.
+    fn accept_fill(&mut self, time: f64) {
+        if let Some(i) = self.trial_fills.iter().position(|(t, _)| t.to_bits() == time.to_bits()) {
+            self.accepted_fill = Some(self.trial_fills.swap_remove(i));
+        }
+        self.trial_fills.clear();
+    }
 }
 
 /// Output indices, looked up once.
@@ -954,16 +1014,38 @@ impl JournalBearing {
                 let film_load = [load[0] - fc[0], load[1] - fc[1]];
                 let load_h =
                     [film_load[0] * cos_h + film_load[1] * sin_h, -film_load[0] * sin_h + film_load[1] * cos_h];
+                let hd = &mut **hd;
+                let flooded;
+                let mut history = fill_history(&hd.trial_fills, &hd.accepted_fill, ctx.time);
+                if history.is_none() && hd.solver.problem().cavitation == Cavitation::MassConserving {
+                    // The first evaluation of a run: the bearing was flooded a step earlier.
+                    flooded = hd.solver.flooded_field();
+                    history = Some(FillHistory { field: &flooded, dt: ctx.step_time });
+                }
                 let cv = hd
                     .solver
-                    .solve_centre_velocity(
+                    .solve_centre_velocity_transient(
                         magnitude,
                         big_psi - housing_angle,
                         HdSpeeds { journal: omega_j, housing: omega_h },
                         load_h,
                         hd.warm.as_ref(),
+                        history,
                     )
-                    .map_err(err)?;
+                    .map_err(|e| {
+                        let fed = !matches!(hd.solver.problem().supply, Supply::MaxFilmLine { .. });
+                        if hd.solver.problem().cavitation == Cavitation::MassConserving && !fed {
+                            BlockError::new(format!(
+                                "{e}; the mass-conserving (jfo) film has no oil feed but Raimondi and Boyd's supply \
+                                 line on the maximum film, which starves it when the line of centres \
+                                 whirls: give the bearing its feed (supply_groove_width or supply_hole_diameter \
+                                 with supply_pressure)"
+                            ))
+                        } else {
+                            err(e)
+                        }
+                    })?;
+                hd.record_fill(ctx.time, &cv.solution.field);
                 let eps_dot = cv.eccentricity_rate / c;
                 let big_psi_dot = cv.line_of_centres_rate + omega_h;
                 let rate = [
@@ -1184,6 +1266,9 @@ impl Block for JournalBearing {
                 x[0] = start[0];
                 x[1] = start[1];
             }
+        }
+        if let Model::Hd(hd) = &mut self.model {
+            hd.accept_fill(ctx.time);
         }
         if let Model::Map { .. } | Model::Hd(_) = self.model {
             let m = x[0].hypot(x[1]);
@@ -1575,6 +1660,68 @@ pub(crate) mod tests {
         let oil = crate::physics::oil::grade("SAE 15W-40").unwrap();
         let geometry = HdGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
         let mut problem = BearingProblem::plain(geometry, oil.viscosity(363.15));
+        problem.grid = GridSettings { n_theta: 24, n_z: 4, use_symmetry: true };
+        let mut solver = ReynoldsSolver::new(problem).unwrap();
+        let eq = solver.solve_for_load([0.0, -20_000.0], HdSpeeds { journal: 125.0, housing: 0.0 }, None).unwrap();
+        let eps = x[0].hypot(x[1]);
+        assert!(
+            (eps - eq.solution.state.eccentricity_ratio).abs() < 2e-3,
+            "{eps} vs {}",
+            eq.solution.state.eccentricity_ratio
+        );
+    }
+
+    /// The fill history of a JFO solve: a step's start takes the last accepted film, the Heun
+    /// predictor at the step end the step start's film, and nothing at or after the time solved.
+    #[test]
+    fn jfo_history_is_the_last_accepted_or_the_step_start_film() {
+        let geometry = HdGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
+        let mut problem = BearingProblem::plain(geometry, 0.01);
+        problem.cavitation = Cavitation::MassConserving;
+        let solver = ReynoldsSolver::new(problem).unwrap();
+        let (accepted_field, start_field) = (solver.flooded_field(), solver.flooded_field());
+        let h = 1e-4;
+        let accepted = Some((2.0 * h, accepted_field));
+        let trials = vec![(3.0 * h, start_field)];
+        let at_start = fill_history(&trials, &accepted, 3.0 * h).unwrap();
+        assert!(std::ptr::eq(at_start.field, &accepted.as_ref().unwrap().1));
+        assert!((at_start.dt - h).abs() < 1e-15);
+        let at_end = fill_history(&trials, &accepted, 4.0 * h).unwrap();
+        assert!(std::ptr::eq(at_end.field, &trials[0].1));
+        assert!((at_end.dt - h).abs() < 1e-15);
+        assert!(fill_history(&trials, &accepted, 2.0 * h).is_none());
+        assert!(fill_history(&[], &None, 0.0).is_none());
+    }
+
+    /// A JFO `hd` bearing stepped the way the simulator steps it (start evaluation, Heun
+    /// predictor at the step end, `end_step` accepting the step) under a steady load settles at
+    /// the steady mass-conserving Reynolds equilibrium: the fill history is a fixed point there.
+    #[test]
+    fn jfo_hd_under_heun_steps_settles_at_the_steady_equilibrium() {
+        let yaml = format!("type: journal_bearing\nfidelity: hd\ncavitation: jfo\nhd_grid: [24, 4]\n{GEOMETRY}");
+        let mut hd = build_with_oil(&yaml);
+        let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
+        let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+        let mut x = [0.0, -0.3];
+        let h = 2e-4;
+        for n in 0..300 {
+            let ctx = StepContext { time: n as f64 * h, step: n + 1, ..step(125.0) };
+            let _ = run_with_state(hd.as_mut(), &ctx, &x, &inputs);
+            let mut dx1 = [0.0; 2];
+            hd.derivatives(&ctx, &x, Inputs::new(&inputs, &offsets), &mut dx1).unwrap();
+            let x_pred = [x[0] + h * dx1[0], x[1] + h * dx1[1]];
+            let ctx2 = StepContext { time: ctx.time + h, ..ctx };
+            let _ = run_with_state(hd.as_mut(), &ctx2, &x_pred, &inputs);
+            let mut dx2 = [0.0; 2];
+            hd.derivatives(&ctx2, &x_pred, Inputs::new(&inputs, &offsets), &mut dx2).unwrap();
+            x[0] += 0.5 * h * (dx1[0] + dx2[0]);
+            x[1] += 0.5 * h * (dx1[1] + dx2[1]);
+            hd.end_step(&ctx, &mut x, Inputs::new(&inputs, &offsets)).unwrap();
+        }
+        let oil = crate::physics::oil::grade("SAE 15W-40").unwrap();
+        let geometry = HdGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
+        let mut problem = BearingProblem::plain(geometry, oil.viscosity(363.15));
+        problem.cavitation = Cavitation::MassConserving;
         problem.grid = GridSettings { n_theta: 24, n_z: 4, use_symmetry: true };
         let mut solver = ReynoldsSolver::new(problem).unwrap();
         let eq = solver.solve_for_load([0.0, -20_000.0], HdSpeeds { journal: 125.0, housing: 0.0 }, None).unwrap();
