@@ -1,7 +1,9 @@
 //! The bearing fidelities on the same dynamic loads: the MD13 at its operating point with the
 //! main and big-end bearings at `qss`, `map` (short-bearing and hd-table mobility) and `hd`
-//! (with the `cavitation` switch at both settings: `jfo`, the transient mass-conserving film,
-//! and `swift_stieber`; `--cavitation jfo` or `--cavitation swift_stieber` runs only that one),
+//! (`swift_stieber`, the default, on the library bearing; then with the groove feed of
+//! docs/engine-data.md note B3 at both cavitation settings: `jfo`, the transient
+//! mass-conserving film, and `swift_stieber`; `--cavitation jfo` or `--cavitation
+//! swift_stieber` runs only those),
 //! printing the cycle figures of `cyl1/big_end` and `main4` (minimum film, mean friction power,
 //! peak pressure) as the Markdown table of docs/validation.md, and writing their orbits
 //! (journal centre e/c over the cycle) to docs/img/orbit_big_end.svg and orbit_main4.svg.
@@ -49,9 +51,21 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         Case { label: "map (short bearing)", overrides: set("map", None) },
         Case { label: "map (hd table)", overrides: set("map", Some(("mobility", "hd_table"))) },
     ];
-    for (cavitation, label) in [("jfo", "hd (JFO)"), ("swift_stieber", "hd (Swift-Stieber)")] {
+    if only.is_none_or(|c| c == "swift_stieber") {
+        cases.push(Case { label: "hd (Swift-Stieber)", overrides: set("hd", Some(("cavitation", "swift_stieber"))) });
+    }
+    // With the feed of docs/engine-data.md note B3 (a groove at gallery pressure), which the
+    // mass-conserving film needs, at both cavitation settings.
+    let feed = ["supply_groove_width=5mm", "supply_pressure=4bar"];
+    for (cavitation, label) in [("jfo", "hd (JFO, groove feed)"), ("swift_stieber", "hd (Swift-Stieber, groove feed)")]
+    {
         if only.is_none_or(|c| c == cavitation) {
-            cases.push(Case { label, overrides: set("hd", Some(("cavitation", cavitation))) });
+            let mut overrides = set("hd", Some(("cavitation", cavitation)));
+            for f in feed {
+                overrides.push(format!("main*.{f}"));
+                overrides.push(format!("cyl*/big_end.{f}"));
+            }
+            cases.push(Case { label, overrides });
         }
     }
     let bearings = ["cyl1/big_end", "main4"];

@@ -155,9 +155,15 @@ fn trace_stats(r: &tribograph::study::RunResult, name: &str) -> (f64, f64, f64) 
 /// compared with Swift-Stieber (docs/validation.md). Printed with `--nocapture`.
 #[test]
 fn jfo_big_end_completes_on_the_md13_and_compares_with_swift_stieber() {
-    let base = ["cyl1/big_end.fidelity=hd", "simulation.step=1deg"];
-    let jfo = run_md13(&[base[0], base[1], "cyl1/big_end.cavitation=jfo"]);
-    let ss = run_md13(&[base[0], base[1], "cyl1/big_end.cavitation=swift_stieber"]);
+    // The feed of docs/engine-data.md note B3 (a mass-conserving film lives on it).
+    let base = [
+        "cyl1/big_end.fidelity=hd",
+        "simulation.step=1deg",
+        "cyl1/big_end.supply_groove_width=5mm",
+        "cyl1/big_end.supply_pressure=4bar",
+    ];
+    let jfo = run_md13(&[base[0], base[1], base[2], base[3], "cyl1/big_end.cavitation=jfo"]);
+    let ss = run_md13(&[base[0], base[1], base[2], base[3], "cyl1/big_end.cavitation=swift_stieber"]);
     assert!(jfo.summary.converged && ss.summary.converged, "{:?}", jfo.summary.warnings);
     let mut rows = Vec::new();
     for output in ["min_film_thickness", "friction_power", "peak_pressure"] {
@@ -181,9 +187,16 @@ fn jfo_big_end_completes_on_the_md13_and_compares_with_swift_stieber() {
 /// The transient JFO film is bit-identical for one and two threads (the seven mains fan out).
 #[test]
 fn jfo_mains_are_bit_identical_for_one_and_two_threads() {
-    let set = ["main*.fidelity=hd", "main*.cavitation=jfo", "simulation.step=2deg", "simulation.max_cycles=2"];
-    let one = run_md13(&[set[0], set[1], set[2], set[3], "simulation.threads=1"]);
-    let two = run_md13(&[set[0], set[1], set[2], set[3], "simulation.threads=2"]);
+    let set = [
+        "main*.fidelity=hd",
+        "main*.cavitation=jfo",
+        "simulation.step=2deg",
+        "simulation.max_cycles=2",
+        "main*.supply_groove_width=5mm",
+        "main*.supply_pressure=4bar",
+    ];
+    let one = run_md13(&[set[0], set[1], set[2], set[3], set[4], set[5], "simulation.threads=1"]);
+    let two = run_md13(&[set[0], set[1], set[2], set[3], set[4], set[5], "simulation.threads=2"]);
     assert_eq!(one.raw.trace.len(), two.raw.trace.len());
     assert!(one.raw.trace.iter().zip(&two.raw.trace).all(|(a, b)| a.to_bits() == b.to_bits()));
 }

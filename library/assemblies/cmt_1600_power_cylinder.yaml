@@ -69,8 +69,6 @@ blocks:
     width: 21.1 mm                   # 002 table 4
     clearance: 25 um                 # 002 table 4, radial (nomenclature: c is the radial clearance)
     friction_coefficient: 0.003      # ASSUMED: Raimondi-Boyd at S = 0.12, c/R = 1/1032 (note in engines/cmt_1600_diesel.yaml)
-    supply_groove_width: 3 mm        # hd feed: ASSUMED, the crankpin drilling sweeping the shell as a narrow groove (engine-data 2.6)
-    supply_pressure: 3 bar           # ASSUMED: gallery pressure through the main journal (engine-data 2.6)
   pin:
     type: journal_bearing
     group: power_cylinder

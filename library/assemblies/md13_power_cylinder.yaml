@@ -83,8 +83,6 @@ blocks:
     width: 47 mm
     clearance: 40 um                 # ASSUMED: radial, 0.0008 D diametral (Clevite guidance, engine-data B2)
     friction_coefficient: 0.003      # ASSUMED: Raimondi-Boyd at S = 0.16, c/R = 1/1238 (note in engines/volvo_md13.yaml)
-    supply_groove_width: 5 mm        # hd feed: ASSUMED, the crankpin drilling sweeping the shell as a narrow groove (engine-data 1.7)
-    supply_pressure: 4 bar           # ASSUMED: gallery pressure through the main journal (engine-data 1.7)
   pin:
     type: journal_bearing
     group: power_cylinder

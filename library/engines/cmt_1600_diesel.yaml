@@ -84,8 +84,6 @@ blocks:
     width: 17.8 mm                   # 002 table 4
     clearance: 25 um                 # 002 table 4, radial (nomenclature: c is the radial clearance)
     friction_coefficient: 0.004      # ASSUMED: Raimondi-Boyd at S = 0.15, c/R = 1/1030 (see the header)
-    supply_groove_width: 3 mm        # hd feed: ASSUMED, upper-shell feed groove modelled full round (engine-data 2.6)
-    supply_pressure: 3 bar           # ASSUMED: warm gallery pressure of a passenger-car diesel (engine-data 2.6)
   cam_intake:
     type: camshaft
     drive_ratio: 0.5

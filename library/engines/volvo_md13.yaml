@@ -96,8 +96,6 @@ blocks:
     width: 37 mm
     clearance: 43 um                 # ASSUMED: radial, 0.0008 D diametral (Clevite guidance, engine-data B2)
     friction_coefficient: 0.004      # ASSUMED: Raimondi-Boyd at S = 0.23, c/R = 1/1256 (see the header)
-    supply_groove_width: 5 mm        # hd feed: 001 ch 8.2 upper-shell groove, width ASSUMED (engine-data 1.7), modelled full round
-    supply_pressure: 4 bar           # ASSUMED: warm gallery pressure (engine-data 1.7)
   cam:
     type: camshaft
     drive_ratio: 0.5

@@ -16,7 +16,7 @@
 //!   load (001 ch 5.1.2). Friction power = shear + squeeze + contact (001 ch 5.1.3, 002 eqs
 //!   11-13).
 //! - `hd`: the 2D Reynolds equation on the unwrapped film (000 eq 4; `physics::reynolds`), with
-//!   mass-conserving JFO (Elrod-Adams complementarity, the default) or Swift-Stieber cavitation
+//!   Swift-Stieber cavitation (the default) or mass-conserving JFO (Elrod-Adams complementarity)
 //!   and a feed (circumferential groove, hole fixed in the shell, or an ambient or pressurised
 //!   line on the maximum film): the journal centre is a state whose velocity is found each step
 //!   from load equilibrium (the film force at that velocity equals the load less what the
@@ -92,16 +92,19 @@ pub enum Fidelity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CavitationModel {
-    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity), the default: a
-    /// transient film whose fill fraction is carried from step to step (the fill of the last
-    /// accepted step enters `d(theta h)/dt`, `physics::reynolds` "Transient fill"), so the
-    /// history picks the film branch. A mass-conserving film lives on its feed: give the
-    /// bearing its supply (`supply_groove_width` or `supply_hole_diameter` with
-    /// `supply_pressure`); without one only Raimondi and Boyd's ambient line on the maximum
-    /// film feeds it, and a bearing whose line of centres whirls at half speed starves.
-    #[default]
+    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams complementarity): a transient film
+    /// whose fill fraction is carried from step to step (the fill of the last accepted step
+    /// enters `d(theta h)/dt`, `physics::reynolds` "Transient fill"), so the history picks the
+    /// film branch. A mass-conserving film lives on its feed: give the bearing its supply
+    /// (`supply_groove_width` or `supply_hole_diameter` with `supply_pressure`); without one
+    /// only Raimondi and Boyd's ambient line on the maximum film feeds it, and a bearing whose
+    /// line of centres whirls at half speed starves.
     Jfo,
-    /// Swift-Stieber (Reynolds) condition, p >= 0: not mass conserving, no fill history.
+    /// Swift-Stieber (Reynolds) condition, p >= 0, the default: not mass conserving, no fill
+    /// history; needs no feed (the film fills wherever the wedge makes pressure), so `fidelity:
+    /// hd` is a one-line swap on any bearing, and it sees the same film as `qss`/`map` (which
+    /// know no groove).
+    #[default]
     SwiftStieber,
 }
 
@@ -213,8 +216,9 @@ pub struct JournalBearingSpec {
     /// closed-form approximation) or `hd_table` (finite length, from the hd solver).
     #[serde(default)]
     pub mobility: Mobility,
-    /// Cavitation of the `hd` fidelity: `jfo` (default: mass-conserving, transient fill) or
-    /// `swift_stieber`.
+    /// Cavitation of the `hd` fidelity: `swift_stieber` (default) or `jfo` (mass-conserving,
+    /// transient fill; needs the bearing's feed: `supply_groove_width` or `supply_hole_diameter`
+    /// with `supply_pressure`).
     #[serde(default)]
     pub cavitation: CavitationModel,
     /// Grid of the `hd` fidelity: [circumferential nodes, axial intervals]. Default [48, 8].

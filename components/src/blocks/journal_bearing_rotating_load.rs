@@ -14,7 +14,8 @@
 //!   (`physics::short_bearing::quasi_steady` with the load's rotation), which the mobility's
 //!   fixed point is exactly;
 //! - `hd`: the steady Reynolds equilibrium of the same grid at the effective speed
-//!   (`ReynoldsSolver::solve_for_load`);
+//!   (`ReynoldsSolver::solve_for_load`), exactly with Swift-Stieber, and with JFO's transient
+//!   fill (carried in the housing frame) to its discretisation error, which falls with the grid;
 //! - `map` with the `hd_table` mobility: the same, to the table's interpolation error;
 //! - `qss` (004 eqs 7-9) does not track the load's rotation, by construction: it sits at the
 //!   equilibrium of the journal speed, which the tests state as the size of its error.
@@ -113,31 +114,63 @@ mod tests {
         }
     }
 
-    /// `hd` (Swift-Stieber and JFO with a supply on the maximum-film line): the journal circles
-    /// at the steady Reynolds equilibrium of the effective speed on the same grid.
+    /// The steady hd equilibrium at the effective speed on an `n_theta x 4` grid: (eccentricity
+    /// ratio, attitude in rad).
+    fn steady_hd(model: Cavitation, n_theta: usize, omega_load: f64) -> (f64, f64) {
+        let geometry = BearingGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
+        let mut problem = BearingProblem::plain(geometry, viscosity());
+        problem.grid = GridSettings { n_theta, n_z: 4, use_symmetry: true };
+        problem.cavitation = model;
+        let mut solver = ReynoldsSolver::new(problem).unwrap();
+        let speed = Speeds { journal: OMEGA - 2.0 * omega_load, housing: 0.0 };
+        let eq = solver.solve_for_load([0.0, -LOAD], speed, None).unwrap();
+        let attitude = eq.solution.attitude_deg.expect("a loaded film has an attitude").to_radians();
+        (eq.solution.state.eccentricity_ratio, attitude)
+    }
+
+    /// The transient JFO film (fill carried in the housing frame, first-order upwind transport,
+    /// backward Euler) converges to the steady film of the load's frame as the grid is refined:
+    /// its discretisation error, not a model difference.
+    #[test]
+    fn hd_jfo_orbit_under_a_rotating_load_converges_to_the_steady_film_of_the_load_frame() {
+        let omega_load = OMEGA / 4.0;
+        let mut errors = Vec::new();
+        for (n_theta, step_deg) in [(24usize, 2.0), (48, 1.0)] {
+            let yaml =
+                format!("type: journal_bearing\nfidelity: hd\nhd_grid: [{n_theta}, 4]\ncavitation: jfo\n{GEOMETRY}");
+            let ((lo, hi), attitude) = orbit(&yaml, omega_load, step_deg, 2.0);
+            let (eps, steady_attitude) = steady_hd(Cavitation::MassConserving, n_theta, omega_load);
+            eprintln!(
+                "hd jfo {n_theta} x 4, {step_deg} deg: eps {lo:.5}..{hi:.5} vs {eps:.5}, attitude {:.3} vs {:.3} deg",
+                attitude.to_degrees(),
+                steady_attitude.to_degrees()
+            );
+            assert!(hi - lo < 2e-4, "{n_theta}: not a circle: eps {lo}..{hi}");
+            errors.push(((lo + hi) / 2.0 - eps).abs());
+        }
+        assert!(errors[1] < 0.6 * errors[0], "no convergence: {errors:?}");
+        assert!(errors[1] < 0.015, "{errors:?}");
+    }
+
+    /// `hd` (Swift-Stieber, supply on the maximum-film line): the journal circles at the steady
+    /// Reynolds equilibrium of the effective speed on the same grid.
     #[test]
     fn hd_orbit_under_a_rotating_load_is_the_steady_bearing_at_the_effective_speed() {
         let omega_load = OMEGA / 4.0;
-        for (cavitation, model) in [("swift_stieber", Cavitation::SwiftStieber), ("jfo", Cavitation::MassConserving)] {
+        {
+            let model = Cavitation::SwiftStieber;
+            let cavitation = "swift_stieber";
             let yaml =
                 format!("type: journal_bearing\nfidelity: hd\nhd_grid: [24, 4]\ncavitation: {cavitation}\n{GEOMETRY}");
             let ((lo, hi), attitude) = orbit(&yaml, omega_load, 2.0, 2.0);
-            let geometry = BearingGeometry { radius: 0.054, length: 0.037, radial_clearance: 45e-6 };
-            let mut problem = BearingProblem::plain(geometry, viscosity());
-            problem.grid = GridSettings { n_theta: 24, n_z: 4, use_symmetry: true };
-            problem.cavitation = model;
-            let mut solver = ReynoldsSolver::new(problem).unwrap();
-            let speed = Speeds { journal: OMEGA - 2.0 * omega_load, housing: 0.0 };
-            let eq = solver.solve_for_load([0.0, -LOAD], speed, None).unwrap();
-            let eps = eq.solution.state.eccentricity_ratio;
+            let (eps, steady_attitude) = steady_hd(model, 24, omega_load);
             eprintln!(
                 "hd {cavitation}: eps {lo:.5}..{hi:.5} vs {eps:.5}, attitude {:.3} vs {:.3} deg",
                 attitude.to_degrees(),
-                eq.solution.attitude_deg.unwrap_or(f64::NAN)
+                steady_attitude.to_degrees()
             );
             assert!(hi - lo < 2e-4, "{cavitation}: not a circle: eps {lo}..{hi}");
             assert!(((lo + hi) / 2.0 - eps).abs() < 2e-4, "{cavitation}: eps {lo}..{hi} vs {eps}");
-            let steady_attitude = eq.solution.attitude_deg.expect("a loaded film has an attitude").to_radians();
             assert!(
                 (attitude - steady_attitude).abs() < 2e-3,
                 "{cavitation}: attitude {attitude} vs {steady_attitude}"
