@@ -478,6 +478,14 @@ impl ReynoldsSolver {
                 continue;
             }
             v = [v[0] + dv[0], v[1] + dv[1]];
+            // The film at the new velocity with the cavitated set held is exactly the old one
+            // plus the unit-velocity fields (the frozen-set problem is linear in the velocity):
+            // it warm-starts the next solve, which then only has to settle the set.
+            if let Some(f) = field.as_mut() {
+                for ((p, u0), u1) in f.pressure.iter_mut().zip(&unit_fields[0]).zip(&unit_fields[1]) {
+                    *p = (*p + dv[0] * u0 + dv[1] * u1).max(0.0);
+                }
+            }
             if !(v[0].is_finite() && v[1].is_finite()) {
                 return Err(ReynoldsError::NotConverged {
                     stage: "centre velocity (diverged)",
