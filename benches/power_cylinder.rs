@@ -201,31 +201,16 @@ fn engines_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("library/engines")
 }
 
-/// The library MD13 with the skirt's optional inputs wired (as in tests/power_cylinder.rs).
+/// The library MD13 (its power-cylinder assembly carries the mixed skirt's parameters and wires
+/// its optional inputs) with mixed rings and skirts and map bearings.
 fn md13_model(extra: &[&str]) -> tribograph::model::Model {
-    let text = std::fs::read_to_string(engines_dir().join("volvo_md13.yaml")).expect("library model");
-    let text = format!(
-        "{}\n  - cyl{{i}}/rod.gas_force -> cyl{{i}}/skirt.gas_force\n  \
-         - cyl{{i}}/rod.piston_acceleration -> cyl{{i}}/skirt.piston_acceleration\n  \
-         - cyl{{i}}/rings.friction_force -> cyl{{i}}/skirt.ring_friction\n",
-        text.trim_end()
-    );
-    let mut overrides: Vec<String> = [
-        "main*.fidelity=map",
-        "cyl*/big_end.fidelity=map",
-        "cyl*/rings.fidelity=mixed",
-        "cyl*/skirt.fidelity=mixed",
-        "cyl*/skirt.skirt_top_above_pin=21mm",
-        "cyl*/skirt.profile={type: parabolic, crown_height: 15um, offset: -6.5mm}",
-        "cyl*/skirt.ovality=0.2mm",
-        "cyl*/skirt.piston_mass=3557g",
-        "cyl*/skirt.pin_mass=1515g",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+    let mut overrides: Vec<String> =
+        ["main*.fidelity=map", "cyl*/big_end.fidelity=map", "cyl*/rings.fidelity=mixed", "cyl*/skirt.fidelity=mixed"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     overrides.extend(extra.iter().map(|s| s.to_string()));
-    let source = ModelSource::Text { name: "volvo_md13.yaml".into(), text, dir: engines_dir() };
+    let source = ModelSource::File(engines_dir().join("volvo_md13.yaml"));
     load(&source, &LoadOptions { overrides, ..LoadOptions::default() }).expect("MD13 loads")
 }
 

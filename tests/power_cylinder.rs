@@ -7,38 +7,20 @@ use std::path::PathBuf;
 use tribograph::model::{load, LoadOptions, Model, ModelError, ModelSource};
 use tribograph::study;
 
-/// The mixed skirt of the MD13 (001 app. A: 55 mm, 90 deg pads, top of skirt 21 mm above the
-/// pin, piston 3557 g) with an ASSUMED barrel (15 um, crown at the pin height) and ovality
-/// (0.2 mm): 001 fig 8.11 shows their shape but gives no numbers.
-const MIXED_SKIRT: &[&str] = &[
-    "cyl*/skirt.fidelity=mixed",
-    "cyl*/skirt.skirt_top_above_pin=21mm",
-    "cyl*/skirt.profile={type: parabolic, crown_height: 15um, offset: -6.5mm}",
-    "cyl*/skirt.ovality=0.2mm",
-    "cyl*/skirt.piston_mass=3557g",
-    "cyl*/skirt.pin_mass=1515g",
-];
+/// The mixed skirt of the MD13 is one line: its power-cylinder assembly carries the skirt's
+/// parameters (001 app. A: 55 mm, 90 deg pads, top of skirt 21 mm above the pin, piston 3557 g;
+/// an ASSUMED barrel of 15 um and ovality of 0.2 mm, whose shape 001 fig 8.11 shows without
+/// numbers) and wires its optional inputs (gas force and piston acceleration from the con-rod,
+/// the rings' friction).
+const MIXED_SKIRT: &[&str] = &["cyl*/skirt.fidelity=mixed"];
 
 fn engines_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("library/engines")
 }
 
-/// The library MD13 (its power-cylinder assembly wires the mixed skirt's optional inputs: gas
-/// force and piston acceleration from the con-rod, the rings' friction).
-fn md13_wired() -> String {
-    std::fs::read_to_string(engines_dir().join("volvo_md13.yaml")).expect("library model")
-}
-
 fn load_md13(set: &[&str]) -> Result<Model, ModelError> {
-    let source = ModelSource::Text { name: "volvo_md13.yaml".into(), text: md13_wired(), dir: engines_dir() };
-    load(
-        &source,
-        &LoadOptions {
-            overrides: set.iter().map(|s| s.to_string()).collect(),
-            library_dir: None,
-            ..Default::default()
-        },
-    )
+    let source = ModelSource::File(engines_dir().join("volvo_md13.yaml"));
+    load(&source, &LoadOptions { overrides: set.iter().map(|s| s.to_string()).collect(), ..Default::default() })
 }
 
 /// The error of a model that must not load or check.
