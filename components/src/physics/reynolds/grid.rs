@@ -333,15 +333,37 @@ pub(crate) fn node_conductances(layout: &Layout, faces: &[[f64; 2]], i: usize, j
     (faces[kw][0], faces[k][0], south, faces[k][1])
 }
 
+/// How the film content changes in time at a node, besides the Couette transport.
+#[derive(Clone, Copy)]
+pub(crate) enum TimeTerms<'a> {
+    /// Quasi-steady, in the frame of the line of centres: the squeeze `e_dot cos(alpha)`.
+    QuasiSteady {
+        /// `de/dt`, m/s.
+        eccentricity_rate: f64,
+    },
+    /// A transient mass-conserving step in the housing frame (module documentation of
+    /// [`super`], "Transient fill"): the squeeze `dh/dt` of each column at a fixed housing angle
+    /// and the history term `h dA / dt` on the node's own fill, with `h dA fill_old / dt` on
+    /// the right-hand side.
+    Transient {
+        /// `dh/dt` per column, m/s.
+        squeeze: &'a [f64],
+        /// The fill of the previous step, per node, on this grid.
+        fill_old: &'a [f64],
+        /// Time step, s.
+        dt: f64,
+    },
+}
+
 /// Assemble the iteration coefficients from the face conductances, the mean surface velocity
-/// and the squeeze velocity.
+/// (relative to the line of centres, or to the housing for a transient step) and the time terms.
 pub(crate) fn assemble_nodes(
     radius: f64,
     layout: &Layout,
     cols: &[Column],
     faces: &[[f64; 2]],
     mean_velocity: f64,
-    eccentricity_rate: f64,
+    time: TimeTerms<'_>,
     out: &mut Vec<Node>,
 ) {
     let n = layout.n_theta;
@@ -360,67 +382,33 @@ pub(crate) fn assemble_nodes(
             let h_west = cols[if i == 0 { n - 1 } else { i - 1 }].h_east;
             let couette_east = mean_velocity * width * col.h_east;
             let couette_west = mean_velocity * width * h_west;
-            let squeeze = eccentricity_rate * rda * width * col.cos_alpha;
-            let (c_theta, c_up) = if mean_velocity >= 0.0 {
-                (couette_east + squeeze, couette_west)
-            } else {
-                (-couette_west + squeeze, -couette_east)
+            // The coefficient of the node's own fill beyond the Couette outflow, and the known
+            // part of the film content (history) on the right-hand side.
+            let (own, history) = match time {
+                TimeTerms::QuasiSteady { eccentricity_rate } => (eccentricity_rate * rda * width * col.cos_alpha, None),
+                TimeTerms::Transient { squeeze, fill_old, dt } => {
+                    let area = rda * width;
+                    let storage = col.h * area / dt;
+                    (squeeze[i] * area + storage, Some(storage * fill_old[k]))
+                }
             };
-            out.push(Node::normalised(gw, ge, gs, gn, c_theta, c_up));
-        }
-    }
-}
-
-/// Assemble the coefficients of a transient mass-conserving step in the housing frame (module
-/// documentation of [`super`], "Transient fill"): the Couette flux at the mean surface velocity
-/// relative to the housing `mean_velocity`, the squeeze `dh/dt` of each column `squeeze` (at a
-/// fixed housing angle), and the history term `h dA / dt` on the node's own fill with
-/// `h dA fill_old / dt` on the right-hand side.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn assemble_nodes_transient(
-    radius: f64,
-    layout: &Layout,
-    cols: &[Column],
-    faces: &[[f64; 2]],
-    mean_velocity: f64,
-    squeeze: &[f64],
-    fill_old: &[f64],
-    dt: f64,
-    out: &mut Vec<Node>,
-) {
-    let n = layout.n_theta;
-    let rda = radius * layout.d_alpha;
-    out.clear();
-    for j in 0..layout.n_rows {
-        let width = layout.row_width[j];
-        for i in 0..n {
-            let k = j * n + i;
-            if let Some(value) = layout.fixed[k] {
-                out.push(Node { source: value, a_p: 1.0, ..Node::default() });
-                continue;
-            }
-            let col = &cols[i];
-            let (gw, ge, gs, gn) = node_conductances(layout, faces, i, j);
-            let h_west = cols[if i == 0 { n - 1 } else { i - 1 }].h_east;
-            let couette_east = mean_velocity * width * col.h_east;
-            let couette_west = mean_velocity * width * h_west;
-            let area = rda * width;
-            let storage = col.h * area / dt;
-            let own = squeeze[i] * area + storage;
             let (c_theta, c_up) = if mean_velocity >= 0.0 {
                 (couette_east + own, couette_west)
             } else {
                 (-couette_west + own, -couette_east)
             };
             let mut node = Node::normalised(gw, ge, gs, gn, c_theta, c_up);
-            node.source += storage * fill_old[k] / node.a_p;
+            if let Some(history) = history {
+                node.source += history / node.a_p;
+            }
             out.push(node);
         }
     }
 }
 
-/// Refresh the conductances of free nodes after a viscosity update (the Couette and squeeze
-/// coefficients are kept).
+/// Refresh the conductances of free nodes after a viscosity update. Every other coefficient
+/// (Couette, squeeze, and a transient step's history term) is kept: they are stored over the
+/// diagonal `a_p`, so they are rescaled by the ratio of the old diagonal to the new one.
 pub(crate) fn refresh_conductances(layout: &Layout, faces: &[[f64; 2]], nodes: &mut [Node]) {
     let n = layout.n_theta;
     for j in layout.free_rows.clone() {
@@ -431,9 +419,78 @@ pub(crate) fn refresh_conductances(layout: &Layout, faces: &[[f64; 2]], nodes: &
             }
             let node = &mut nodes[k];
             let (gw, ge, gs, gn) = node_conductances(layout, faces, i, j);
-            let c_up = node.c_up * node.a_p;
-            let c_theta = c_up - node.source * node.a_p;
-            *node = Node::normalised(gw, ge, gs, gn, c_theta, c_up);
+            let a_p = gw + ge + gs + gn;
+            let (inv, scale) = (1.0 / a_p, node.a_p / a_p);
+            *node = Node {
+                gw: gw * inv,
+                ge: ge * inv,
+                gs: gs * inv,
+                gn: gn * inv,
+                source: node.source * scale,
+                inv_c_theta: node.inv_c_theta / scale,
+                c_up: node.c_up * scale,
+                a_p,
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::reynolds::{BearingGeometry, Speeds};
+
+    /// After a viscosity change, refreshing the conductances gives the nodes a full assembly
+    /// with the new face conductances gives, for the quasi-steady and the transient (history
+    /// term) coefficients alike.
+    #[test]
+    fn refreshed_conductances_equal_a_reassembly() {
+        let geometry = BearingGeometry { radius: 0.025, length: 0.025, radial_clearance: 25e-6 };
+        let problem = BearingProblem::plain(geometry, 0.01);
+        let layout = Layout::new(&problem).unwrap();
+        let state = JournalState::steady(0.6, 0.3, Speeds { journal: 300.0, housing: 0.0 });
+        let mut cols = Vec::new();
+        columns(&problem, &layout, &state, &mut cols);
+        let mut hc = Vec::new();
+        conductances(geometry.radius, &layout, &cols, &mut hc);
+        let mu_before = vec![0.01; layout.len()];
+        let mu_after: Vec<f64> = (0..layout.len()).map(|k| 0.01 * (1.0 + 0.3 * (k as f64 * 0.7).sin().abs())).collect();
+        let (mut faces_before, mut faces_after) = (Vec::new(), Vec::new());
+        face_conductances(&layout, &hc, &mu_before, false, &mut faces_before);
+        face_conductances(&layout, &hc, &mu_after, false, &mut faces_after);
+        let squeeze: Vec<f64> = cols.iter().map(|c| 0.02 * c.cos_alpha).collect();
+        let fill_old: Vec<f64> = (0..layout.len()).map(|k| 0.5 + 0.5 * (k as f64).cos()).collect();
+        let u = geometry.radius * 150.0;
+        type Assembly<'a> = Box<dyn Fn(&[[f64; 2]], &mut Vec<Node>) + 'a>;
+        let cases: [Assembly; 2] = [
+            Box::new(|faces, out| {
+                let time = TimeTerms::QuasiSteady { eccentricity_rate: 0.01 };
+                assemble_nodes(geometry.radius, &layout, &cols, faces, u, time, out)
+            }),
+            Box::new(|faces, out| {
+                let time = TimeTerms::Transient { squeeze: &squeeze, fill_old: &fill_old, dt: 1e-4 };
+                assemble_nodes(geometry.radius, &layout, &cols, faces, u, time, out)
+            }),
+        ];
+        for assemble in &cases {
+            let (mut refreshed, mut reassembled) = (Vec::new(), Vec::new());
+            assemble(&faces_before, &mut refreshed);
+            refresh_conductances(&layout, &faces_after, &mut refreshed);
+            assemble(&faces_after, &mut reassembled);
+            for (a, b) in refreshed.iter().zip(&reassembled) {
+                for (x, y) in [
+                    (a.gw, b.gw),
+                    (a.ge, b.ge),
+                    (a.gs, b.gs),
+                    (a.gn, b.gn),
+                    (a.source, b.source),
+                    (a.inv_c_theta, b.inv_c_theta),
+                    (a.c_up, b.c_up),
+                    (a.a_p, b.a_p),
+                ] {
+                    assert!((x - y).abs() <= 1e-12 * x.abs().max(y.abs()).max(1e-300), "{a:?} vs {b:?}");
+                }
+            }
         }
     }
 }

@@ -373,11 +373,7 @@ pub(crate) fn solve(
             };
             viscosity_updates += 1;
             grid::face_conductances(layout, &work.hc, &work.mu, false, &mut work.faces);
-            if work.history_dt.is_some() {
-                assemble(radius, layout, work, u, state.eccentricity_rate);
-            } else {
-                grid::refresh_conductances(layout, &work.faces, &mut work.nodes);
-            }
+            grid::refresh_conductances(layout, &work.faces, &mut work.nodes);
             if converged && change <= settings.viscosity_tolerance {
                 break;
             }
@@ -403,28 +399,11 @@ pub(crate) fn solve(
 /// Assemble the node coefficients of the state in `work`: quasi-steady, or transient when
 /// `work.history_dt` is set (then `work.fill_old` and `work.squeeze` are filled).
 fn assemble(radius: f64, layout: &Layout, work: &mut Work, mean_velocity: f64, eccentricity_rate: f64) {
-    match work.history_dt {
-        Some(dt) => grid::assemble_nodes_transient(
-            radius,
-            layout,
-            &work.cols,
-            &work.faces,
-            mean_velocity,
-            &work.squeeze,
-            &work.fill_old,
-            dt,
-            &mut work.nodes,
-        ),
-        None => grid::assemble_nodes(
-            radius,
-            layout,
-            &work.cols,
-            &work.faces,
-            mean_velocity,
-            eccentricity_rate,
-            &mut work.nodes,
-        ),
-    }
+    let time = match work.history_dt {
+        Some(dt) => grid::TimeTerms::Transient { squeeze: &work.squeeze, fill_old: &work.fill_old, dt },
+        None => grid::TimeTerms::QuasiSteady { eccentricity_rate },
+    };
+    grid::assemble_nodes(radius, layout, &work.cols, &work.faces, mean_velocity, time, &mut work.nodes);
 }
 
 /// The fill of a previous step (`old`, stored on its own grid, whose column 0 sat at housing
