@@ -627,28 +627,11 @@ impl Film {
     /// largest sample so far: the same sample is found as by visiting all 120 (ties go to the
     /// lower index, as in index order), usually after a few tens.
     fn short_bearing_peak_pressure(&self, viscosity: f64, eps: [f64; 2], velocity: [f64; 2], omega_bar: f64) -> f64 {
-        let g = &self.geometry;
-        let c = g.clearance;
-        let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
-        let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
-        let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
-        let t_hat = [-e_hat[1], e_hat[0]];
-        let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
-        let coefficient = 1.5 * viscosity * g.length * g.length;
-        let pressure = |(cos, sin): (f64, f64)| {
-            let g_theta = ve * cos + vt * sin;
-            if g_theta < 0.0 {
-                let h = c * (1.0 + magnitude * cos);
-                coefficient * (-g_theta) / (h * h * h)
-            } else {
-                0.0
-            }
-        };
+        let film = SqueezePressure::new(&self.geometry, viscosity, eps, velocity, omega_bar);
         let n = self.samples.len();
-        let speed_bound = coefficient * (ve * ve + vt * vt).sqrt() * (1.0 + 1e-9);
         let (mut k, mut pk) = (0, 0.0);
         let visit = |i: usize, k: &mut usize, pk: &mut f64| {
-            let value = pressure(self.samples[i]);
+            let value = film.at(self.samples[i]);
             if value > *pk || (value == *pk && value > 0.0 && i < *k) {
                 (*k, *pk) = (i, value);
             }
@@ -658,8 +641,7 @@ impl Film {
             let (below, above) = (middle - offset, (middle + offset) % n);
             // The thinner film of the pair (their cosines agree up to rounding).
             let cos = self.samples[below].0.min(self.samples[above].0);
-            let h = c * (1.0 + magnitude * cos) * (1.0 - 1e-12);
-            if speed_bound / (h * h * h) < pk {
+            if film.bound(cos) < pk {
                 break;
             }
             visit(below, &mut k, &mut pk);
@@ -667,10 +649,16 @@ impl Film {
                 visit(above, &mut k, &mut pk);
             }
         }
+        self.refined_peak(&film, k, pk)
+    }
+
+    /// The parabola's vertex through sample `k` (value `pk`, the largest) and its neighbours.
+    fn refined_peak(&self, film: &SqueezePressure, k: usize, pk: f64) -> f64 {
         if pk <= 0.0 {
             return 0.0;
         }
-        let (pm, pp) = (pressure(self.samples[(k + n - 1) % n]), pressure(self.samples[(k + 1) % n]));
+        let n = self.samples.len();
+        let (pm, pp) = (film.at(self.samples[(k + n - 1) % n]), film.at(self.samples[(k + 1) % n]));
         let curvature = pm - 2.0 * pk + pp;
         if curvature < 0.0 {
             // Vertex of the parabola through the three samples.
@@ -690,41 +678,66 @@ impl Film {
         velocity: [f64; 2],
         omega_bar: f64,
     ) -> f64 {
-        let g = &self.geometry;
+        let film = SqueezePressure::new(&self.geometry, viscosity, eps, velocity, omega_bar);
+        let (mut k, mut pk) = (0, 0.0);
+        for (i, &cs) in self.samples.iter().enumerate() {
+            let v = film.at(cs);
+            if v > pk {
+                (k, pk) = (i, v);
+            }
+        }
+        self.refined_peak(&film, k, pk)
+    }
+}
+
+/// The short-bearing squeeze-film pressure at the mid-plane of [`Film::short_bearing_peak_pressure`]
+/// as a function of the angle from the line of centres: `1.5 eta L^2 max(0, -V . m) / h^3`.
+struct SqueezePressure {
+    /// `V` along and across the line of centres, m/s.
+    along: f64,
+    across: f64,
+    magnitude: f64,
+    clearance: f64,
+    coefficient: f64,
+    /// `1.5 eta L^2 |V|` (padded by 1e-9 against rounding).
+    speed_bound: f64,
+}
+
+impl SqueezePressure {
+    fn new(g: &BearingGeometry, viscosity: f64, eps: [f64; 2], velocity: [f64; 2], omega_bar: f64) -> SqueezePressure {
         let c = g.clearance;
         let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
         let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
         let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
         let t_hat = [-e_hat[1], e_hat[0]];
-        let (ve, vt) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
+        let (along, across) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
         let coefficient = 1.5 * viscosity * g.length * g.length;
-        let pressure = |(cos, sin): (f64, f64)| {
-            let g_theta = ve * cos + vt * sin;
-            if g_theta < 0.0 {
-                let h = c * (1.0 + magnitude * cos);
-                coefficient * (-g_theta) / (h * h * h)
-            } else {
-                0.0
-            }
-        };
-        let n = self.samples.len();
-        let (mut k, mut pk) = (0, 0.0);
-        for (i, &cs) in self.samples.iter().enumerate() {
-            let v = pressure(cs);
-            if v > pk {
-                (k, pk) = (i, v);
-            }
+        SqueezePressure {
+            along,
+            across,
+            magnitude,
+            clearance: c,
+            coefficient,
+            speed_bound: coefficient * (along * along + across * across).sqrt() * (1.0 + 1e-9),
         }
-        if pk <= 0.0 {
-            return 0.0;
-        }
-        let (pm, pp) = (pressure(self.samples[(k + n - 1) % n]), pressure(self.samples[(k + 1) % n]));
-        let curvature = pm - 2.0 * pk + pp;
-        if curvature < 0.0 {
-            pk - (pp - pm) * (pp - pm) / (8.0 * curvature)
+    }
+
+    /// The pressure at the angle whose (cos, sin) from the line of centres is given, Pa.
+    fn at(&self, (cos, sin): (f64, f64)) -> f64 {
+        let g_theta = self.along * cos + self.across * sin;
+        if g_theta < 0.0 {
+            let h = self.clearance * (1.0 + self.magnitude * cos);
+            self.coefficient * (-g_theta) / (h * h * h)
         } else {
-            pk
+            0.0
         }
+    }
+
+    /// An upper bound of the pressure at every angle whose film is at least that at `cos`
+    /// (`-V . m <= |V|`).
+    fn bound(&self, cos: f64) -> f64 {
+        let h = self.clearance * (1.0 + self.magnitude * cos) * (1.0 - 1e-12);
+        self.speed_bound / (h * h * h)
     }
 }
 
