@@ -1318,13 +1318,10 @@ impl Block for JournalBearing {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::block::{EngineMode, OperatingPoint};
     use crate::physics::oil::Oil;
     use std::sync::Arc;
 
-    pub(crate) fn operating_point(speed: f64) -> OperatingPoint {
-        OperatingPoint { speed, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 }
-    }
+    pub(crate) use crate::test_support::operating_point;
 
     /// A step context past the first step (the first runs at the quasi-steady start).
     pub(crate) fn step(speed: f64) -> StepContext {
@@ -1466,18 +1463,7 @@ pub(crate) mod tests {
     }
 
     fn build_with_oil(yaml: &str) -> Box<dyn Block> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-        let oil = Arc::new(crate::physics::oil::grade("SAE 15W-40").unwrap());
-        let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| oil.clone()) };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "main1",
-            operating_point: operating_point(125.0),
-            strokes: 4,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx).unwrap()
+        crate::test_support::build_block(yaml, "SAE 15W-40", 125.0)
     }
 
     fn run_with_state(block: &mut dyn Block, ctx: &StepContext, x: &[f64], inputs: &[f64]) -> Vec<f64> {
