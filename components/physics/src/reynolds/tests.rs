@@ -214,7 +214,7 @@ fn check_against(table: &[TableRow], problem: BearingProblem, label: &str) -> De
 #[test]
 fn embedded_table_is_the_repository_data_file() {
     // data/raimondi_boyd_ld1.csv is the repository's copy of the published table.
-    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../data/raimondi_boyd_ld1.csv"));
+    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/raimondi_boyd_ld1.csv"));
     assert_eq!(text.trim(), RAIMONDI_BOYD_LD1_CSV.trim());
 }
 

@@ -438,7 +438,7 @@ pub(crate) fn refresh_conductances(layout: &Layout, faces: &[[f64; 2]], nodes: &
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::reynolds::{BearingGeometry, Speeds};
+    use crate::reynolds::{BearingGeometry, Speeds};
 
     /// After a viscosity change, refreshing the conductances gives the nodes a full assembly
     /// with the new face conductances gives, for the quasi-steady and the transient (history

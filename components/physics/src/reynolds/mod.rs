@@ -211,8 +211,8 @@ use grid::Layout;
 
 /// Reference pressure `p0` of Roelands' law as 000 eq 5 gives it, Pa (the oil's law: one
 /// implementation, `physics::oil`).
-pub use crate::physics::oil::ROELANDS_REFERENCE_PRESSURE;
-use crate::physics::oil::{roelands_ln_viscosity_ratio, roelands_log_ratio};
+pub use crate::oil::ROELANDS_REFERENCE_PRESSURE;
+use crate::oil::{roelands_ln_viscosity_ratio, roelands_log_ratio};
 
 /// Bearing geometry.
 #[derive(Clone, Copy, Debug, PartialEq)]

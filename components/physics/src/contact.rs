@@ -83,7 +83,7 @@
 use std::f64::consts::PI;
 
 // The Roelands law is the oil's (002 eqs 20-21): one implementation, shared with the 2D film.
-pub use crate::physics::oil::{
+pub use crate::oil::{
     roelands_index, roelands_viscosity, ROELANDS_LIMIT_VISCOSITY, ROELANDS_REFERENCE_PRESSURE,
 };
 

@@ -1,6 +1,6 @@
 //! Piston secondary motion in its skirt clearance (001 ch 5.3.1, 002 ch 3.3): the lateral
 //! displacement and tilt of the piston, the films of its two skirt pads
-//! ([`crate::physics::skirt_film`]), their Greenwood-Tripp asperity contact, and the skirt's
+//! ([`crate::skirt_film`]), their Greenwood-Tripp asperity contact, and the skirt's
 //! friction.
 //!
 //! # Degrees of freedom and geometry
@@ -50,14 +50,14 @@
 //! # Friction
 //!
 //! The axial force on the piston is the film shear of both pads
-//! ([`PadFilm::shear_stress`](crate::physics::skirt_film::PadFilm::shear_stress)) plus
+//! ([`PadFilm::shear_stress`](crate::skirt_film::PadFilm::shear_stress)) plus
 //! `C_f p_c` of the asperity contact opposing the sliding (002 eq 5, regularised sign at the
 //! dead centres).
 
-use crate::physics::asperity::GreenwoodTripp;
-use crate::physics::piston_friction::regularised_sign;
-use crate::physics::ring_film::FaceProfile;
-use crate::physics::skirt_film::{PadFilm, PadGrid, PadRoughness};
+use crate::asperity::GreenwoodTripp;
+use crate::piston_friction::regularised_sign;
+use crate::ring_film::FaceProfile;
+use crate::skirt_film::{PadFilm, PadGrid, PadRoughness};
 
 /// Geometry of the skirt in the bore.
 #[derive(Clone, Debug)]

@@ -1,5 +1,5 @@
-//! A finite-length mobility (Booker's method, [`crate::physics::mobility`]) tabulated from the
-//! 2D Reynolds solver ([`crate::physics::reynolds`]) for one slenderness `L / D` and grid, so
+//! A finite-length mobility (Booker's method, [`crate::mobility`]) tabulated from the
+//! 2D Reynolds solver ([`crate::reynolds`]) for one slenderness `L / D` and grid, so
 //! that the `map` fidelity sees the same film as `hd`.
 //!
 //! # What is tabulated
@@ -37,9 +37,9 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use rayon::prelude::*;
 
-use crate::physics::mobility::{BookerApproximateMobility, MobilityModel, Vector2};
-use crate::physics::reynolds::{BearingGeometry, BearingProblem, GridSettings, ReynoldsError, ReynoldsSolver, Speeds};
-use crate::physics::short_bearing::{require_finite, require_positive, BearingError};
+use crate::mobility::{BookerApproximateMobility, MobilityModel, Vector2};
+use crate::reynolds::{BearingGeometry, BearingProblem, GridSettings, ReynoldsError, ReynoldsSolver, Speeds};
+use crate::short_bearing::{require_finite, require_positive, BearingError};
 
 /// Eccentricity-ratio nodes of the table (the first is solved at 1e-3: at 0 the line of
 /// centres is undefined).
@@ -75,7 +75,7 @@ fn hd_mobility(
     solver: &mut ReynoldsSolver,
     eps: f64,
     alpha: f64,
-    warm: &mut Option<crate::physics::reynolds::CentreVelocitySolution>,
+    warm: &mut Option<crate::reynolds::CentreVelocitySolution>,
 ) -> Result<(Vector2, f64), ReynoldsError> {
     let g = solver.problem().geometry;
     let eta = solver.problem().lubricant.viscosity;
@@ -273,7 +273,7 @@ mod tests {
     /// For a short bearing the hd table tends to the short-bearing mobility (Ocvirk's limit).
     #[test]
     fn short_bearing_limit() {
-        use crate::physics::mobility::ShortBearingMobility;
+        use crate::mobility::ShortBearingMobility;
         let table = HdMobilityTable::build(0.125, GridSettings { n_theta: 48, n_z: 8, use_symmetry: true }).unwrap();
         // Loads on the minimum-film side of the line of centres (alpha < 90 deg, where engine
         // bearings run); measured 2.6 %, 5.7 %, 6.0 %, 4.0 %: the finite film is less stiff.

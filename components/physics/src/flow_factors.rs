@@ -43,9 +43,9 @@
 //!
 //! For Gaussian summit heights the expected local film thickness is
 //! `h_T = int_{-inf}^{h} (h - d) f(d) dd = sigma F_1(-H) = h + sigma F_1(H)` with the Gaussian
-//! integral `F_1` of [`crate::physics::asperity`], and `dh_T/dh = 1 - F_0(H)`.
+//! integral `F_1` of [`crate::asperity`], and `dh_T/dh = 1 - F_0(H)`.
 
-use crate::physics::asperity::{gaussian_integral_0, gaussian_integral_1};
+use crate::asperity::{gaussian_integral_0, gaussian_integral_1};
 
 /// Lowest film ratio `H = h/sigma` at which the Patir-Cheng fits are used; below, they are held.
 pub const FIT_LOWER_LIMIT: f64 = 0.5;

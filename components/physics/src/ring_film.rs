@@ -20,7 +20,7 @@
 //! # Average Reynolds equation (002 eq 8, 001 ch 5.2.3)
 //!
 //! `d/dxi(phi_x h^3 dp/dxi) = 6 mu U (dh_T/dxi + sigma dPhi_s/dxi) + 12 mu (dh_T/dh) dh_min/dt`
-//! with the factors of [`crate::physics::flow_factors`]. It is discretised by finite volumes on
+//! with the factors of [`crate::flow_factors`]. It is discretised by finite volumes on
 //! a uniform grid of `n` nodes per land: the flux through the face between nodes `i` and `i+1`
 //! is `q = -g (p_{i+1} - p_i)/(12 mu dxi) + (U/2) T` with `g = phi_x h^3` (nominal gap at the
 //! face midpoint, `phi_x` the mean of the nodal values) and `T = h_T + sigma Phi_s` there, and
@@ -63,7 +63,7 @@
 //! Hydrodynamic: `F_hyd = int [mu U/h (phi_f + phi_fs) - phi_fp (h/2) dp/dx] dx` over the wetted
 //! face (002 eq 6 with the Patir-Cheng shear stress factors), the force on the ring in the
 //! direction of the liner's motion. Asperity: `F_asp = C_f int p_c dx` (002 eqs 5 and 7), with the
-//! Greenwood-Tripp pressure `p_c` of [`crate::physics::asperity::GreenwoodTripp`] (002 eqs 9-10)
+//! Greenwood-Tripp pressure `p_c` of [`crate::asperity::GreenwoodTripp`] (002 eqs 9-10)
 //! at the nominal gap over the whole land.
 //!
 //! # Radial force balance (001 ch 5.2.1, 002 eq 3) and its implicit update
@@ -93,8 +93,8 @@
 
 use std::sync::OnceLock;
 
-use crate::physics::asperity::{gaussian_integral_5_2, GreenwoodTripp};
-use crate::physics::flow_factors::{
+use crate::asperity::{gaussian_integral_5_2, GreenwoodTripp};
+use crate::flow_factors::{
     average_gap_excess, average_gap_slope, pressure_flow_factor, shear_flow_factor, shear_stress_factors,
 };
 

@@ -695,7 +695,7 @@ mod tests {
             );
             // Sliding and entrainment: -omega (R_b + s) and -omega (R_b + s + 2 s'')/2.
             let omega = 300.0;
-            let v = crate::physics::contact::ContactVelocities::from_surfaces(
+            let v = crate::contact::ContactVelocities::from_surfaces(
                 (c.cam_surface_velocity - c.contact_point_velocity) * omega,
                 (0.0 - c.contact_point_velocity) * omega,
             );

@@ -169,7 +169,7 @@ pub fn solve_effective_temperature(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::oil::grade;
+    use crate::oil::grade;
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()

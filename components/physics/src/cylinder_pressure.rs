@@ -333,7 +333,7 @@ impl FiredCycle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::kinematics::SliderCrank;
+    use crate::kinematics::SliderCrank;
 
     /// MD13-like cylinder: bore 131 mm, stroke 158 mm, rod 267.5 mm, CR 17.
     struct Geometry {

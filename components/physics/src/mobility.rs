@@ -37,7 +37,7 @@
 //! - `K_12 = [sin^2 u / 2 + eps cos u] / (1 - eps^2)^2`.
 //!
 //! The steady Ocvirk solution is the case `V = -omega_bar e z x e_hat` (checked in the tests
-//! against [`crate::physics::short_bearing`]); pure squeeze along the line of centres gives
+//! against [`crate::short_bearing`]); pure squeeze along the line of centres gives
 //! `W = (eta R L^3 e-dot / c^3) [(1 + 2 eps^2)(pi - acos eps) + 3 eps sqrt(1 - eps^2)] / (1 - eps^2)^(5/2)`
 //! for the half film and `pi (1 + 2 eps^2) / (1 - eps^2)^(5/2)` for the full film. Booker's
 //! mobility is the inverse: for the full film `V = (c^3 / (R eta L^3)) K^-1 W` directly; for the
@@ -54,7 +54,7 @@
 //!
 //! The power the film dissipates is `P = -M_j omega_j - M_h omega_h + W . de/dt` with the film
 //! torques `M_j = -S_c + (e x W)/2` on the journal and `M_h = S_c + (e x W)/2` on the housing
-//! (`S_c` the full-film Couette torque of [`crate::physics::short_bearing::couette_torque`]).
+//! (`S_c` the full-film Couette torque of [`crate::short_bearing::couette_torque`]).
 //! It splits into
 //!
 //! - `couette = S_c (omega_j - omega_h)`, 002 eq 12 first term (`2 pi R^3 L mu (omega_j -
@@ -72,7 +72,7 @@
 //! # Asperity contact
 //!
 //! [`asperity_contact_force`] integrates the Greenwood-Tripp pressure
-//! ([`crate::physics::asperity::GreenwoodTripp`]) of the local film around the circumference
+//! ([`crate::asperity::GreenwoodTripp`]) of the local film around the circumference
 //! and across the width: `F_c = R L int p_c(c (1 + eps cos theta)) (-cos theta) d theta` along
 //! the line of centres (Gauss-Legendre over the arc where `h < 10 sigma`). The film then carries
 //! `W - F_c` (001: `F = F_h + F_c`; [`mixed_lubrication_velocity`]).
@@ -80,9 +80,9 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use crate::physics::asperity::GreenwoodTripp;
-use crate::physics::quadrature::GaussLegendre;
-use crate::physics::short_bearing::{couette_torque, require_finite, require_positive, BearingError, BearingGeometry};
+use crate::asperity::GreenwoodTripp;
+use crate::quadrature::GaussLegendre;
+use crate::short_bearing::{couette_torque, require_finite, require_positive, BearingError, BearingGeometry};
 
 /// A plane vector `[x, y]`.
 pub type Vector2 = [f64; 2];
@@ -593,7 +593,7 @@ pub fn bearing_friction(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::short_bearing::{attitude_angle, steady_load};
+    use crate::short_bearing::{attitude_angle, steady_load};
 
     fn geometry() -> BearingGeometry {
         BearingGeometry::new(0.03, 0.02, 30e-6).unwrap()
@@ -866,7 +866,7 @@ mod tests {
 
     #[test]
     fn asperity_force_points_to_the_minimum_film() {
-        use crate::physics::asperity::GreenwoodTripp;
+        use crate::asperity::GreenwoodTripp;
         let g = geometry();
         let contact = GreenwoodTripp::from_roughness_parameters(0.4e-6, 0.061, 0.0012, 2.3e11).unwrap();
         // Far from contact: nothing.
@@ -927,7 +927,7 @@ mod tests {
 
     #[test]
     fn asperities_carrying_the_whole_load_leave_the_journal_whirling() {
-        use crate::physics::asperity::GreenwoodTripp;
+        use crate::asperity::GreenwoodTripp;
         let g = geometry();
         let contact = GreenwoodTripp::from_roughness_parameters(0.4e-6, 0.061, 0.0012, 2.3e11).unwrap();
         let eps_mag = 1.0 - 0.6e-6 / g.clearance;

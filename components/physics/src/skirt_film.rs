@@ -12,13 +12,13 @@
 //! solved, with `dp/ds = 0` on the centre line; every integral over the half pad is doubled by
 //! the caller. The liner slides relative to the skirt with velocity `U` along `+zeta` (`U = v`,
 //! the piston velocity positive towards the head, as for the rings in
-//! [`crate::physics::ring_film`]).
+//! [`crate::ring_film`]).
 //!
 //! # Average Reynolds equation (002 eq 8 and 001 ch 5.3.2, in two dimensions)
 //!
 //! `d/dzeta(phi_x h^3/(12 mu) dp/dzeta) + d/ds(phi_y h^3/(12 mu) dp/ds) = (U/2) d(h_T + sigma
 //! w Phi_s)/dzeta + dh_T/dt`, with the isotropic factors of
-//! [`crate::physics::flow_factors`] (`phi_y = phi_x`, `gamma = 1`), the average gap
+//! [`crate::flow_factors`] (`phi_y = phi_x`, `gamma = 1`), the average gap
 //! `h_T = h + sigma F_1(h/sigma)`, `w` the variance-ratio weight of the shear flow factor, and
 //! `dh_T/dt = (dh_T/dh) dh/dt`. Smooth surfaces (`roughness: None`) give the classical Reynolds
 //! equation. It is discretised by finite volumes on a uniform node grid (`n_zeta` intervals
@@ -48,8 +48,8 @@
 //! above `0.5 sigma` (the lower end of the fits). The pad is taken as flooded: the cavitated
 //! zones are sheared over the full gap, an upper bound (the filled fraction needs JFO).
 
-use crate::physics::asperity::{gaussian_integral_0, gaussian_integral_1};
-use crate::physics::flow_factors::{pressure_flow_factor, shear_flow_factor, shear_stress_factors};
+use crate::asperity::{gaussian_integral_0, gaussian_integral_1};
+use crate::flow_factors::{pressure_flow_factor, shear_flow_factor, shear_stress_factors};
 
 /// The grid of one half pad.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -106,14 +106,14 @@ pub struct PadRoughness {
     /// Composite rms roughness `sigma`, m.
     pub sigma: f64,
     /// Variance-ratio weight `w` of the shear flow and shear stress factors
-    /// ([`crate::physics::flow_factors::shear_flow_weight`], moving surface = liner).
+    /// ([`crate::flow_factors::shear_flow_weight`], moving surface = liner).
     pub shear_weight: f64,
 }
 
 /// The film-ratio functions of the average film at `H = h/sigma`: `F_1(H)` (average gap
 /// excess), `1 - F_0(H)` (`dh_T/dh`), `phi_x`, `Phi_s` (unweighted), `phi_f`, `phi_fs`
-/// (unweighted), `phi_fp`, from [`crate::physics::flow_factors`] and
-/// [`crate::physics::asperity`].
+/// (unweighted), `phi_fp`, from [`crate::flow_factors`] and
+/// [`crate::asperity`].
 fn exact_factors(ratio: f64) -> [f64; 7] {
     let (phi_f, phi_fs, phi_fp) = shear_stress_factors(ratio);
     [
@@ -552,7 +552,7 @@ impl PadFilm {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::ring_film::{FaceConditions, FaceProfile, FaceWorkspace, Land, RingFace, SolverLimits};
+    use crate::ring_film::{FaceConditions, FaceProfile, FaceWorkspace, Land, RingFace, SolverLimits};
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs().max(1e-300)
@@ -624,7 +624,7 @@ mod tests {
 
     /// A symmetric barrel (converging-diverging) on a very wide pad cavitates after the crown;
     /// its centre line carries the load per width of the 1D Reynolds-condition solution of the
-    /// ring film solver ([`crate::physics::ring_film`]), and the complementarity holds.
+    /// ring film solver ([`crate::ring_film`]), and the complementarity holds.
     #[test]
     fn cavitating_barrel_matches_the_1d_solver_and_is_complementary() {
         let (l, crown, h_min, mu, u) = (4e-3, 8e-6, 2e-6, 0.01, 6.0);

@@ -51,7 +51,7 @@
 use std::f64::consts::{PI, SQRT_2};
 use std::sync::OnceLock;
 
-use crate::physics::quadrature::GaussLegendre;
+use crate::quadrature::GaussLegendre;
 
 /// `1 / sqrt(2 pi)`.
 const FRAC_1_SQRT_2PI: f64 = 0.398_942_280_401_432_7;

@@ -437,7 +437,7 @@ pub fn quasi_steady(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::quadrature::GaussLegendre;
+    use crate::quadrature::GaussLegendre;
 
     fn geometry() -> BearingGeometry {
         // A big-end bearing: D = 60 mm, L = 20 mm, c = 30 um.

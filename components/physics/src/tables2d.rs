@@ -3,7 +3,7 @@
 //! rectilinear grid with bilinear interpolation ([`Table2d`], a rail pressure map over speed and
 //! load).
 //!
-//! Unlike the periodic table of [`crate::physics::table`], these tables do not extrapolate:
+//! Unlike the periodic table of [`crate::table`], these tables do not extrapolate:
 //! outside the range of an axis the argument is clamped to the nearest end of that axis, and
 //! the [`Lookup`] says so, so that a block can warn that its map was left. The axes must be
 //! strictly increasing; a table error says which part of the table ([`TablePart`]) is at fault
