@@ -5,8 +5,8 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use tribograph::study::{self, RunError};
 use tribograph_components::block::{
-    Block, BlockError, BlockSpec, BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, PortDef,
-    PortTable, Quantity, StepContext,
+    Block, BlockError, BlockSpec, BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, Quantity,
+    StepContext,
 };
 
 use crate::common::*;
@@ -96,7 +96,7 @@ struct TestProbeSpec {
 #[typetag::serde(name = "test_probe")]
 impl BlockSpec for TestProbeSpec {
     fn build(&self, _ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
-        let mut iface = Interface::from_table(&PROBE_PORTS, |_| 0).single_section();
+        let mut iface = Interface::new(&PORTS).single_section();
         if self.time_constant.is_some() {
             iface = iface.state("lag", Quantity::Dimensionless);
         }
@@ -104,14 +104,16 @@ impl BlockSpec for TestProbeSpec {
     }
 }
 
-static PROBE_PORTS: PortTable = PortTable {
-    inputs: &[PortDef::input("speed", Quantity::AngularVelocity, "crank speed")],
-    outputs: &[
-        PortDef::friction_power("test friction"),
-        PortDef::output("drag_torque", Quantity::Torque, "friction referred to the crank"),
-        PortDef::diagnostic("lag", Quantity::Dimensionless, "the state, if any"),
-    ],
-};
+tribograph_components::ports! {
+    inputs {
+        speed: input(Quantity::AngularVelocity, "crank speed"),
+    }
+    outputs {
+        friction_power: friction_power("test friction"),
+        drag_torque: output(Quantity::Torque, "friction referred to the crank"),
+        lag: diagnostic(Quantity::Dimensionless, "the state, if any"),
+    }
+}
 
 struct TestProbe {
     spec: TestProbeSpec,

@@ -5,31 +5,7 @@
 //! deserializes and builds the example of every entry, so a type missing from either side is
 //! caught.
 
-use schemars::{Schema, SchemaGenerator};
-
-use crate::block::{FrictionGroup, PortTable};
-
-/// One block type.
-#[derive(Clone, Copy)]
-pub struct BlockType {
-    /// The `type:` tag.
-    pub tag: &'static str,
-    /// One-line summary.
-    pub summary: &'static str,
-    /// The model's form and its source equations (`004 eqs 1-4; 000 eq 1`).
-    pub sources: &'static str,
-    /// Fidelities selectable with the `fidelity:` field, first is the default (empty when the
-    /// type has one form).
-    pub fidelities: &'static [&'static str],
-    /// Friction group the block reports into by default.
-    pub default_group: Option<FrictionGroup>,
-    /// Static port table.
-    pub ports: PortTable,
-    /// A minimal valid spec in YAML (`type:` first), used by `list` and the registry test.
-    pub example: &'static str,
-    /// JSON schema of the spec.
-    pub schema: fn(&mut SchemaGenerator) -> Schema,
-}
+pub use crate::block::BlockType;
 
 /// Every block type, in catalogue order.
 pub fn block_types() -> &'static [BlockType] {

@@ -8,7 +8,9 @@
 
 use std::sync::Arc;
 
-use crate::block::{Block, BlockSpec, BuildContext, EngineMode, Inputs, OperatingPoint, Outputs, StepContext};
+use crate::block::{
+    Block, BlockSpec, BuildContext, BuildError, EngineMode, Inputs, OperatingPoint, OutputPort, Outputs, StepContext,
+};
 use crate::physics::oil::{grade, Oil};
 
 /// An operating point at `speed` (rad/s), 90 degC oil, motored.
@@ -16,20 +18,111 @@ pub(crate) fn operating_point(speed: f64) -> OperatingPoint {
     OperatingPoint { speed, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 }
 }
 
+/// How a block under test is built: the one harness of every block's tests. The defaults are a
+/// four-stroke engine at 125 rad/s, 90 degC oil, motored, no oil and no data files; set what a
+/// test needs and call [`TestBuild::build`] (or [`TestBuild::error`] for a spec that must fail).
+///
+/// ```ignore
+/// let block = TestBuild::new(YAML).oil_grade("SAE 15W-40").speed(300.0).build();
+/// let err = TestBuild::new(BAD).error();
+/// assert_eq!(err.param.as_deref(), Some("clearance"));
+/// ```
+#[derive(Clone)]
+pub(crate) struct TestBuild {
+    yaml: String,
+    block_name: String,
+    operating_point: OperatingPoint,
+    strokes: u32,
+    oils: Vec<(String, Arc<Oil>)>,
+    files: Vec<(String, String)>,
+}
+
+#[allow(dead_code)] // Until every block test module builds through it.
+impl TestBuild {
+    /// A block from its YAML spec (`type:` first).
+    pub fn new(yaml: &str) -> TestBuild {
+        TestBuild {
+            yaml: yaml.to_string(),
+            block_name: "under_test".to_string(),
+            operating_point: operating_point(125.0),
+            strokes: 4,
+            oils: Vec::new(),
+            files: Vec::new(),
+        }
+    }
+    /// The block's name in messages.
+    pub fn name(mut self, name: &str) -> Self {
+        self.block_name = name.to_string();
+        self
+    }
+    /// Crank speed of the operating point, rad/s.
+    pub fn speed(mut self, speed: f64) -> Self {
+        self.operating_point.speed = speed;
+        self
+    }
+    /// The whole operating point.
+    pub fn operating_point(mut self, op: OperatingPoint) -> Self {
+        self.operating_point = op;
+        self
+    }
+    /// Strokes per cycle (2 or 4).
+    pub fn strokes(mut self, strokes: u32) -> Self {
+        self.strokes = strokes;
+        self
+    }
+    /// The library oil `grade` as the oil block named `oil`.
+    pub fn oil_grade(self, grade_name: &str) -> Self {
+        let oil = grade(grade_name).expect("library oil");
+        self.oil("oil", oil)
+    }
+    /// An oil block named `name`.
+    pub fn oil(mut self, name: &str, oil: Oil) -> Self {
+        self.oils.push((name.to_string(), Arc::new(oil)));
+        self
+    }
+    /// A data file the spec may read (a pressure trace, a lift table).
+    pub fn file(mut self, path: &str, text: &str) -> Self {
+        self.files.push((path.to_string(), text.to_string()));
+        self
+    }
+    /// Build, returning the spec's error (a YAML error as a block error).
+    pub fn try_build(&self) -> Result<Box<dyn Block>, BuildError> {
+        let spec: Box<dyn BlockSpec> =
+            serde_yaml::from_str(&self.yaml).map_err(|e| BuildError::block(e.to_string()))?;
+        let oils =
+            |name: &str| -> Option<Arc<Oil>> { self.oils.iter().find(|(n, _)| n == name).map(|(_, o)| o.clone()) };
+        let read = |path: &str| -> Result<String, String> {
+            self.files
+                .iter()
+                .find(|(p, _)| p == path)
+                .map(|(_, t)| t.clone())
+                .ok_or_else(|| format!("no file `{path}`"))
+        };
+        let ctx = BuildContext {
+            block_name: &self.block_name,
+            operating_point: self.operating_point,
+            strokes: self.strokes,
+            oils: &oils,
+            read_data: &read,
+        };
+        spec.build(&ctx)
+    }
+    /// Build; panics with the error if the spec does not build.
+    pub fn build(&self) -> Box<dyn Block> {
+        self.try_build().unwrap_or_else(|e| panic!("block builds: {e} ({:?})\n{}", e.param, self.yaml))
+    }
+    /// The build error; panics if the spec builds.
+    pub fn error(&self) -> BuildError {
+        match self.try_build() {
+            Ok(_) => panic!("spec should not build:\n{}", self.yaml),
+            Err(e) => e,
+        }
+    }
+}
+
 /// Build a block from its YAML with the library oil `oil_grade` available as the oil named `oil`.
 pub(crate) fn build_block(yaml: &str, oil_grade: &str, speed: f64) -> Box<dyn Block> {
-    let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-    let oil = Arc::new(grade(oil_grade).expect("library oil"));
-    let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| oil.clone()) };
-    let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-    let ctx = BuildContext {
-        block_name: "under_test",
-        operating_point: operating_point(speed),
-        strokes: 4,
-        oils: &oils,
-        read_data: &read,
-    };
-    spec.build(&ctx).expect("block builds")
+    TestBuild::new(yaml).oil_grade(oil_grade).speed(speed).build()
 }
 
 /// Offsets of consecutive ports of the given widths.
@@ -142,10 +235,8 @@ impl BlockStepper {
         self.step_angle / self.speed
     }
 
-    /// The output slot of port `name` (first component of a vector).
-    pub fn output(&self, name: &str) -> usize {
-        let iface = self.block.interface();
-        let i = iface.outputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("no output `{name}`"));
-        self.output_offsets[i]
+    /// The output slot of port `port` (first component of a vector).
+    pub fn output(&self, port: OutputPort) -> usize {
+        self.output_offsets[self.block.interface().output(port)]
     }
 }

@@ -83,9 +83,7 @@
 use std::f64::consts::PI;
 
 // The Roelands law is the oil's (002 eqs 20-21): one implementation, shared with the 2D film.
-pub use crate::oil::{
-    roelands_index, roelands_viscosity, ROELANDS_LIMIT_VISCOSITY, ROELANDS_REFERENCE_PRESSURE,
-};
+pub use crate::oil::{roelands_index, roelands_viscosity, ROELANDS_LIMIT_VISCOSITY, ROELANDS_REFERENCE_PRESSURE};
 
 /// Reduced modulus `E' = 2 / ((1 - nu1^2)/E1 + (1 - nu2^2)/E2)`, Pa.
 pub fn reduced_modulus(e1: f64, nu1: f64, e2: f64, nu2: f64) -> f64 {

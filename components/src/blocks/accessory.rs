@@ -14,13 +14,13 @@ use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
 use super::pumps::{check_drive, crank_speed, drag_torque, table_param, WarnOnce};
+use crate::block::BlockType;
 use crate::block::{
     show, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-    Outputs, PortDef, PortTable, Quantity, StepContext,
+    Outputs, Quantity, StepContext,
 };
 use crate::physics::pumps::{drive_input_power, polynomial};
 use crate::physics::tables2d::Table1d;
-use crate::registry::BlockType;
 use crate::units::{AngularVelocity, Power, Ratio};
 
 /// What the accessory is: a label for the model and the resolved form (the physics is the same).
@@ -115,24 +115,17 @@ fn one() -> Ratio {
     Ratio(1.0)
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[PortDef::input(
-        "crank_speed",
-        Quantity::AngularVelocity,
-        "crankshaft speed, rad/s (the accessory turns at drive_ratio times it)",
-    )],
-    outputs: &[
-        PortDef::friction_power("power taken from the crankshaft: accessory shaft power / drive_efficiency, W, >= 0"),
-        PortDef::output(
-            "drag_torque",
-            Quantity::Torque,
-            "friction_power / crank_speed: the torque the crankshaft supplies to drive the accessory",
-        ),
-        PortDef::diagnostic("accessory_speed", Quantity::AngularVelocity, "accessory speed, drive_ratio * crank_speed"),
-        PortDef::diagnostic("accessory_power", Quantity::Power, "shaft power at the accessory (before the drive)"),
-    ],
-};
+crate::ports! {
+    inputs {
+        crank_speed: input(Quantity::AngularVelocity, "crankshaft speed, rad/s (the accessory turns at drive_ratio times it)"),
+    }
+    outputs {
+        friction_power: friction_power("power taken from the crankshaft: accessory shaft power / drive_efficiency, W, >= 0"),
+        drag_torque: output(Quantity::Torque, "friction_power / crank_speed: the torque the crankshaft supplies to drive the accessory"),
+        accessory_speed: diagnostic(Quantity::AngularVelocity, "accessory speed, drive_ratio * crank_speed"),
+        accessory_power: diagnostic(Quantity::Power, "shaft power at the accessory (before the drive)"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -145,6 +138,7 @@ pub const TYPE: BlockType = BlockType {
     example: "type: accessory\nkind: alternator\ndrive_ratio: 2.8\ndrive_efficiency: 0.95\npower_table:\n  \
               speeds: [1500 rpm, 4000 rpm, 8000 rpm]\n  powers: [150 W, 300 W, 600 W]\n",
     schema,
+    roles: crate::block::Roles::PLAIN,
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -207,18 +201,18 @@ impl BlockSpec for AccessorySpec {
                 ))
             }
         };
-        let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         Ok(Box::new(Accessory {
             law,
             drive_ratio,
             drive_efficiency,
             range_warning: WarnOnce::default(),
             negative_warning: WarnOnce::default(),
-            in_crank_speed: interface.input("crank_speed"),
-            out_friction_power: interface.output("friction_power"),
-            out_drag_torque: interface.output("drag_torque"),
-            out_accessory_speed: interface.output("accessory_speed"),
-            out_accessory_power: interface.output("accessory_power"),
+            in_crank_speed: interface.input_named("crank_speed"),
+            out_friction_power: interface.output_named("friction_power"),
+            out_drag_torque: interface.output_named("drag_torque"),
+            out_accessory_speed: interface.output_named("accessory_speed"),
+            out_accessory_power: interface.output_named("accessory_power"),
             interface,
         }))
     }

@@ -17,11 +17,11 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
-    require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, Inputs, Interface, Outputs, PortDef,
-    PortTable, Quantity, StepContext,
+    require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, Inputs, Interface, Outputs, Quantity,
+    StepContext,
 };
-use crate::registry::BlockType;
 use crate::units::{Length, Mass};
 
 /// A bobweight on one crank pin.
@@ -34,24 +34,16 @@ pub struct BobweightSpec {
     pub crank_radius: Length,
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("throw_angle", Quantity::Angle, "crank angle of its pin from the cylinder's firing TDC, rad"),
-        PortDef::input("crank_speed", Quantity::AngularVelocity, "crankshaft angular velocity, rad/s"),
-        PortDef::optional(
-            "crank_acceleration",
-            Quantity::AngularAcceleration,
-            0.0,
-            "crankshaft angular acceleration, rad/s2 (open: steady speed)",
-        ),
-    ],
-    outputs: &[PortDef::output(
-        "throw_force",
-        Quantity::ForceVector,
-        "force the bobweight exerts on its crank pin, cylinder frame, N",
-    )],
-};
+crate::ports! {
+    inputs {
+        throw_angle: input(Quantity::Angle, "crank angle of its pin from the cylinder's firing TDC, rad"),
+        crank_speed: input(Quantity::AngularVelocity, "crankshaft angular velocity, rad/s"),
+        crank_acceleration: optional(Quantity::AngularAcceleration, 0.0, "crankshaft angular acceleration, rad/s2 (open: steady speed)"),
+    }
+    outputs {
+        throw_force: output(Quantity::ForceVector, "force the bobweight exerts on its crank pin, cylinder frame, N"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -63,6 +55,14 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: bobweight\nmass: 2.9 kg\ncrank_radius: 79 mm\n",
     schema,
+    roles: crate::block::Roles {
+        teardown: crate::block::Teardown::MasterWeight {
+            throw_angle: IN.throw_angle,
+            crank_speed: IN.crank_speed,
+            throw_force: OUT.throw_force,
+        },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -78,13 +78,13 @@ impl BlockSpec for BobweightSpec {
                 .valid("a mass >= 0, e.g. `2.9 kg`"));
         }
         let crank_radius = require_positive("crank_radius", self.crank_radius.si())?;
-        let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let interface = Interface::new(&PORTS).single_section();
         Ok(Box::new(Bobweight {
             mass_radius: mass * crank_radius,
-            in_throw_angle: interface.input("throw_angle"),
-            in_crank_speed: interface.input("crank_speed"),
-            in_crank_acceleration: interface.input("crank_acceleration"),
-            out_throw_force: interface.output("throw_force"),
+            in_throw_angle: interface.input(IN.throw_angle),
+            in_crank_speed: interface.input(IN.crank_speed),
+            in_crank_acceleration: interface.input(IN.crank_acceleration),
+            out_throw_force: interface.output(OUT.throw_force),
             interface,
         }))
     }

@@ -30,12 +30,12 @@ use std::f64::consts::PI;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_positive, require_range, show, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup,
-    Inputs, Interface, OutputPhase, Outputs, PortDef, PortTable, Quantity, StepContext,
+    Inputs, Interface, OutputPhase, Outputs, Quantity, StepContext,
 };
 use crate::blocks::crankshaft::lever_split;
-use crate::registry::BlockType;
 use crate::units::{Angle, Length, Ratio};
 
 fn default_drive_ratio() -> Ratio {
@@ -76,50 +76,22 @@ pub struct CamshaftBearingsSpec {
     pub lobe_positions: Vec<Length>,
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("crank_speed", Quantity::AngularVelocity, "crankshaft angular velocity (crankshaft `speed`)"),
-        PortDef::input(
-            "crank_angle",
-            Quantity::Angle,
-            "cycle crank angle (crankshaft `angle`), 0 at firing TDC of the first cylinder",
-        ),
-        PortDef::summing(
-            "cam_torque",
-            Quantity::Torque,
-            "torques the valve trains take from the camshaft, in the direction of rotation (summed)",
-        ),
-        PortDef::optional(
-            "lobe_load",
-            Quantity::ForceVector,
-            0.0,
-            "force on lobe k (a valve train's `cam_load`), engine frame; open: no load (with `bearings`)",
-        )
-        .array(),
-    ],
-    outputs: &[
-        PortDef::output(
-            "cam_angle",
-            Quantity::Angle,
-            "cam angle, drive_ratio * crank_angle + phase_offset, in [0, 2 pi)",
-        ),
-        PortDef::output("cam_speed", Quantity::AngularVelocity, "camshaft angular velocity, drive_ratio * crank_speed"),
-        PortDef::friction_power("loss of the cam drive: drag_torque * crank_speed - cam_torque * cam_speed"),
-        PortDef::output(
-            "drag_torque",
-            Quantity::Torque,
-            "torque the crankshaft supplies to drive the camshaft (valve train torques and drive loss)",
-        ),
-        PortDef::diagnostic("total_cam_torque", Quantity::Torque, "the summed cam_torque input"),
-        PortDef::output(
-            "bearing_load",
-            Quantity::ForceVector,
-            "force the journal exerts on camshaft bearing j's shell, engine frame (with `bearings`)",
-        )
-        .array(),
-    ],
-};
+crate::ports! {
+    inputs {
+        crank_speed: input(Quantity::AngularVelocity, "crankshaft angular velocity (crankshaft `speed`)"),
+        crank_angle: input(Quantity::Angle, "cycle crank angle (crankshaft `angle`), 0 at firing TDC of the first cylinder"),
+        cam_torque: summing(Quantity::Torque, "torques the valve trains take from the camshaft, in the direction of rotation (summed)"),
+        lobe_load: optional(Quantity::ForceVector, 0.0, "force on lobe k (a valve train's `cam_load`), engine frame; open: no load (with `bearings`)").array(),
+    }
+    outputs {
+        cam_angle: output(Quantity::Angle, "cam angle, drive_ratio * crank_angle + phase_offset, in [0, 2 pi)"),
+        cam_speed: output(Quantity::AngularVelocity, "camshaft angular velocity, drive_ratio * crank_speed"),
+        friction_power: friction_power("loss of the cam drive: drag_torque * crank_speed - cam_torque * cam_speed"),
+        drag_torque: output(Quantity::Torque, "torque the crankshaft supplies to drive the camshaft (valve train torques and drive loss)"),
+        total_cam_torque: diagnostic(Quantity::Torque, "the summed cam_torque input"),
+        bearing_load: output(Quantity::ForceVector, "force the journal exerts on camshaft bearing j's shell, engine frame (with `bearings`)").array(),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -132,6 +104,7 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: camshaft\ndrive_ratio: 0.5\n",
     schema,
+    roles: crate::block::Roles { teardown: crate::block::Teardown::WithHead, ..crate::block::Roles::PLAIN },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -184,36 +157,37 @@ impl BlockSpec for CamshaftSpec {
             }
         };
         let (n_bearings, n_lobes) = (bearings.len(), lobes.len());
-        let mut interface = Interface::from_table(&PORTS, |name| match name {
+        let mut interface = Interface::from_table_named(&PORTS, |name| match name {
             "lobe_load" => n_lobes,
             "bearing_load" => n_bearings,
             _ => 0,
         })
-        .section("kinematics", &["cam_angle", "cam_speed"], &["crank_speed", "crank_angle"])
-        .section(
+        .section_named("kinematics", &["cam_angle", "cam_speed"], &["crank_speed", "crank_angle"])
+        .section_named(
             "loads",
             &["friction_power", "drag_torque", "total_cam_torque"],
             &["cam_torque", "crank_speed"],
         );
         if n_bearings > 0 {
-            interface = interface.section("bearings", &["bearing_load[]"], &["lobe_load[]"]);
+            interface = interface.section_named("bearings", &["bearing_load[]"], &["lobe_load[]"]);
         }
-        let in_lobe_load: Vec<usize> = (1..=n_lobes).map(|k| interface.input(&format!("lobe_load[{k}]"))).collect();
+        let in_lobe_load: Vec<usize> =
+            (1..=n_lobes).map(|k| interface.input_named(&format!("lobe_load[{k}]"))).collect();
         let out_bearing_load: Vec<usize> =
-            (1..=n_bearings).map(|j| interface.output(&format!("bearing_load[{j}]"))).collect();
+            (1..=n_bearings).map(|j| interface.output_named(&format!("bearing_load[{j}]"))).collect();
         let shares: Vec<[(usize, f64); 2]> = lobes.iter().map(|&z| lever_split(&bearings, z)).collect();
         Ok(Box::new(Camshaft {
             ratio,
             efficiency,
             phase,
-            in_crank_speed: interface.input("crank_speed"),
-            in_crank_angle: interface.input("crank_angle"),
-            in_cam_torque: interface.input("cam_torque"),
-            out_cam_angle: interface.output("cam_angle"),
-            out_cam_speed: interface.output("cam_speed"),
-            out_friction_power: interface.output("friction_power"),
-            out_drag_torque: interface.output("drag_torque"),
-            out_total_cam_torque: interface.output("total_cam_torque"),
+            in_crank_speed: interface.input_named("crank_speed"),
+            in_crank_angle: interface.input_named("crank_angle"),
+            in_cam_torque: interface.input_named("cam_torque"),
+            out_cam_angle: interface.output_named("cam_angle"),
+            out_cam_speed: interface.output_named("cam_speed"),
+            out_friction_power: interface.output_named("friction_power"),
+            out_drag_torque: interface.output_named("drag_torque"),
+            out_total_cam_torque: interface.output_named("total_cam_torque"),
             in_lobe_load,
             out_bearing_load,
             shares,
@@ -375,7 +349,7 @@ mod tests {
         let iface = b.interface().clone();
         assert_eq!(iface.sections.len(), 2);
         // The cam angle does not wait for the cam torque: no algebraic loop with the valves.
-        assert!(!iface.sections[0].reads.contains(&iface.input("cam_torque")));
+        assert!(!iface.sections[0].reads.contains(&iface.input_named("cam_torque")));
         // inputs: crank_speed, crank_angle, cam_torque
         let out = run(b.as_mut(), &step(200.0), &[200.0, 3.0 * PI, 12.0]);
         assert!((out[0] - 1.5 * PI).abs() < 1e-15);

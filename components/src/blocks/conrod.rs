@@ -24,13 +24,13 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, Inputs, Interface,
-    Outputs, PortDef, PortTable, Quantity, StepContext,
+    Outputs, Quantity, StepContext,
 };
 use crate::physics::cylinder_pressure::bore_area;
 use crate::physics::kinematics::{mechanism_loads, SliderCrank, SliderCrankMotion, TwoMassRod};
-use crate::registry::BlockType;
 use crate::units::{Length, Mass, Pressure};
 
 /// Standard atmosphere, Pa.
@@ -97,35 +97,35 @@ impl ConrodSpec {
         }
         let crankcase_pressure = require_non_negative("crankcase_pressure", self.crankcase_pressure.si())?;
         let crank = SliderCrank::new(r, l, e).map_err(|m| BuildError::param("length", m))?;
-        let interface = Interface::from_table(&PORTS, |_| 0)
-            .section("kinematics", KINEMATICS_OUTPUTS, &["throw_angle", "crank_speed", "crank_acceleration"])
-            .section(
+        let interface = Interface::from_table_named(&PORTS, |_| 0)
+            .section_named("kinematics", KINEMATICS_OUTPUTS, &["throw_angle", "crank_speed", "crank_acceleration"])
+            .section_named(
                 "side_load",
                 &["gas_force", "side_thrust"],
                 &["throw_angle", "crank_speed", "crank_acceleration", "gas_pressure"],
             )
-            .section(
+            .section_named(
                 "loads",
                 &["small_end_load", "big_end_load", "throw_force", "crank_torque"],
                 &["throw_angle", "crank_speed", "crank_acceleration", "gas_pressure", "piston_friction"],
             );
         let ports = ConrodPorts {
-            throw_angle: interface.input("throw_angle"),
-            crank_speed: interface.input("crank_speed"),
-            crank_acceleration: interface.input("crank_acceleration"),
-            gas_pressure: interface.input("gas_pressure"),
-            piston_friction: interface.input("piston_friction"),
-            piston_position: interface.output("piston_position"),
-            piston_velocity: interface.output("piston_velocity"),
-            piston_acceleration: interface.output("piston_acceleration"),
-            rod_angle: interface.output("rod_angle"),
-            rod_angular_velocity: interface.output("rod_angular_velocity"),
-            gas_force: interface.output("gas_force"),
-            side_thrust: interface.output("side_thrust"),
-            small_end_load: interface.output("small_end_load"),
-            big_end_load: interface.output("big_end_load"),
-            throw_force: interface.output("throw_force"),
-            crank_torque: interface.output("crank_torque"),
+            throw_angle: interface.input_named("throw_angle"),
+            crank_speed: interface.input_named("crank_speed"),
+            crank_acceleration: interface.input_named("crank_acceleration"),
+            gas_pressure: interface.input_named("gas_pressure"),
+            piston_friction: interface.input_named("piston_friction"),
+            piston_position: interface.output_named("piston_position"),
+            piston_velocity: interface.output_named("piston_velocity"),
+            piston_acceleration: interface.output_named("piston_acceleration"),
+            rod_angle: interface.output_named("rod_angle"),
+            rod_angular_velocity: interface.output_named("rod_angular_velocity"),
+            gas_force: interface.output_named("gas_force"),
+            side_thrust: interface.output_named("side_thrust"),
+            small_end_load: interface.output_named("small_end_load"),
+            big_end_load: interface.output_named("big_end_load"),
+            throw_force: interface.output_named("throw_force"),
+            crank_torque: interface.output_named("crank_torque"),
         };
         Ok(Conrod {
             crank,
@@ -266,67 +266,37 @@ impl Block for Conrod {
     }
 }
 
-/// Ports of `conrod`.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("throw_angle", Quantity::Angle, "crank angle from this cylinder's firing TDC, rad"),
-        PortDef::input("crank_speed", Quantity::AngularVelocity, "crankshaft angular velocity, rad/s"),
-        PortDef::optional(
-            "crank_acceleration",
-            Quantity::AngularAcceleration,
-            0.0,
-            "crankshaft angular acceleration, rad/s2; open: 0 (steady speed)",
-        ),
-        PortDef::optional(
-            "gas_pressure",
-            Quantity::Pressure,
-            f64::NAN,
-            "absolute gas pressure on the piston crown, Pa; open: the crankcase pressure (open cylinder)",
-        ),
-        PortDef::summing(
-            "piston_friction",
-            Quantity::Force,
-            "axial friction of rings and skirt on the piston: +y component of the liner's friction force, N",
-        ),
-    ],
-    outputs: &[
-        PortDef::output("piston_position", Quantity::Length, "distance of the piston pin below its TDC position (>= 0), m"),
-        PortDef::output("piston_velocity", Quantity::Velocity, "d/dt of the pin's y coordinate (positive towards the head), m/s"),
-        PortDef::output("piston_acceleration", Quantity::Acceleration, "d2/dt2 of the pin's y coordinate, m/s2"),
-        PortDef::output(
-            "rod_angle",
-            Quantity::Angle,
-            "rotation of the rod about +z (the crank's sense) from the cylinder axis, rad: -beta with sin beta = (e + r sin th) / l",
-        ),
-        PortDef::output(
-            "rod_angular_velocity",
-            Quantity::AngularVelocity,
-            "absolute angular velocity of the rod about +z (the crank's sense), rad/s: the big end's housing_speed",
-        ),
-        PortDef::output("gas_force", Quantity::Force, "(p - p_crankcase) * bore area, N, positive pushing the piston towards the crank"),
-        PortDef::output(
-            "side_thrust",
-            Quantity::Force,
-            "x-force of the liner on the piston from gas and inertia (piston friction's share left out), N",
-        ),
-        PortDef::output(
-            "small_end_load",
-            Quantity::ForceVector,
-            "force the piston pin exerts on the rod's small-end shell, cylinder frame, N",
-        ),
-        PortDef::output(
-            "big_end_load",
-            Quantity::ForceVector,
-            "force the crank-pin journal exerts on the rod's big-end shell (rod inertia included), cylinder frame, N",
-        ),
-        PortDef::output("throw_force", Quantity::ForceVector, "force the rod exerts on the crank pin, cylinder frame, N"),
-        PortDef::output(
-            "crank_torque",
-            Quantity::Torque,
-            "torque of the rod force on the crankshaft about its axis, positive in the rotation direction, N.m",
-        ),
-    ],
-};
+crate::ports! {
+    inputs {
+        throw_angle: input(Quantity::Angle, "crank angle from this cylinder's firing TDC, rad"),
+        crank_speed: input(Quantity::AngularVelocity, "crankshaft angular velocity, rad/s"),
+        crank_acceleration: optional(Quantity::AngularAcceleration, 0.0, "crankshaft angular acceleration, rad/s2; open: 0 (steady speed)"),
+        gas_pressure: optional(Quantity::Pressure, f64::NAN, "absolute gas pressure on the piston crown, Pa; open: the crankcase pressure (open cylinder)"),
+        piston_friction: summing(Quantity::Force, "axial friction of rings and skirt on the piston: +y component of the liner's friction force, N"),
+    }
+    outputs {
+        piston_position: output(Quantity::Length, "distance of the piston pin below its TDC position (>= 0), m"),
+        piston_velocity: output(Quantity::Velocity, "d/dt of the pin's y coordinate (positive towards the head), m/s"),
+        piston_acceleration: output(Quantity::Acceleration, "d2/dt2 of the pin's y coordinate, m/s2"),
+        rod_angle: output(Quantity::Angle, "rotation of the rod about +z (the crank's sense) from the cylinder axis, rad: -beta with sin beta = (e + r sin th) / l"),
+        rod_angular_velocity: output(Quantity::AngularVelocity, "absolute angular velocity of the rod about +z (the crank's sense), rad/s: the big end's housing_speed"),
+        gas_force: output(Quantity::Force, "(p - p_crankcase) * bore area, N, positive pushing the piston towards the crank"),
+        side_thrust: output(Quantity::Force, "x-force of the liner on the piston from gas and inertia (piston friction's share left out), N"),
+        small_end_load: output(Quantity::ForceVector, "force the piston pin exerts on the rod's small-end shell, cylinder frame, N"),
+        big_end_load: output(Quantity::ForceVector, "force the crank-pin journal exerts on the rod's big-end shell (rod inertia included), cylinder frame, N"),
+        throw_force: output(Quantity::ForceVector, "force the rod exerts on the crank pin, cylinder frame, N"),
+        crank_torque: output(Quantity::Torque, "torque of the rod force on the crankshaft about its axis, positive in the rotation direction, N.m"),
+    }
+}
+
+/// The master weight that replaces a con-rod on its pin in a strip test: a bobweight of the rod's
+/// rotating mass in the two-mass model, `m_rod (1 - a / l)` (001 ch 7.1.2), at the crank radius.
+fn master_weight(spec: &dyn BlockSpec) -> Option<Box<dyn BlockSpec>> {
+    let rod = spec.as_any().downcast_ref::<ConrodSpec>()?;
+    let l = rod.length.si();
+    let mass = rod.rod_mass.si() * (1.0 - rod.rod_cg_from_big_end.si() / l);
+    Some(Box::new(crate::blocks::bobweight::BobweightSpec { mass: Mass(mass), crank_radius: rod.crank_radius }))
+}
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
     <ConrodSpec as JsonSchema>::json_schema(g)
@@ -342,6 +312,10 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: conrod\ncrank_radius: 79 mm\nlength: 267.5 mm\nbore: 131.01 mm\npiston_mass: 3557 g\nrod_mass: 5730 g\nrod_cg_from_big_end: 77.96 mm\n",
     schema,
+    roles: crate::block::Roles {
+        teardown: crate::block::Teardown::ConRod { throw_force: OUT.throw_force, master_weight },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 #[cfg(test)]
@@ -414,11 +388,11 @@ mod tests {
         }
 
         fn get(&self, iface: &Interface, name: &str) -> f64 {
-            self.out[self.out_offsets[iface.output(name)]]
+            self.out[self.out_offsets[iface.output_named(name)]]
         }
 
         fn vector(&self, iface: &Interface, name: &str) -> [f64; 2] {
-            let o = self.out_offsets[iface.output(name)];
+            let o = self.out_offsets[iface.output_named(name)];
             [self.out[o], self.out[o + 1]]
         }
     }
@@ -432,11 +406,11 @@ mod tests {
         let names: Vec<&str> = iface.sections.iter().map(|s| s.name).collect();
         assert_eq!(names, ["kinematics", "side_load", "loads"]);
         // side_thrust does not depend on piston_friction (no loop with a skirt).
-        let friction = iface.input("piston_friction");
+        let friction = iface.input_named("piston_friction");
         assert!(!iface.sections[0].reads.contains(&friction));
         assert!(!iface.sections[1].reads.contains(&friction));
         assert!(iface.sections[2].reads.contains(&friction));
-        assert!(!iface.sections[0].reads.contains(&iface.input("gas_pressure")));
+        assert!(!iface.sections[0].reads.contains(&iface.input_named("gas_pressure")));
         // Every output written exactly once.
         let mut written: Vec<usize> = iface.sections.iter().flat_map(|s| s.outputs.clone()).collect();
         written.sort();

@@ -32,11 +32,11 @@ use std::f64::consts::PI;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-    OutputPhase, Outputs, PortDef, PortTable, Quantity, StepContext,
+    OutputPhase, Outputs, Quantity, StepContext,
 };
-use crate::registry::BlockType;
 use crate::units::{Angle, Length, MassRadius};
 
 /// Cylinder arrangement.
@@ -116,50 +116,21 @@ pub struct CrankshaftSpec {
     pub counterweights: Vec<Counterweight>,
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::optional(
-            "throw_force",
-            Quantity::ForceVector,
-            0.0,
-            "force the rod (or bobweight) of cylinder k exerts on its crank pin, in cylinder k's frame; open: \
-             nothing on the pin (a bare crankshaft)",
-        )
-        .array(),
-        PortDef::summing("drag_torque", Quantity::Torque, "friction torques referred to the crank (summed)"),
-    ],
-    outputs: &[
-        PortDef::output(
-            "angle",
-            Quantity::Angle,
-            "cycle crank angle, 0 at firing TDC of the first cylinder in the firing order",
-        ),
-        PortDef::output("speed", Quantity::AngularVelocity, "crankshaft angular velocity"),
-        PortDef::output(
-            "throw_angle",
-            Quantity::Angle,
-            "crank angle of cylinder k from its own firing TDC, in [0, cycle)",
-        )
-        .array(),
-        PortDef::output(
-            "main_load",
-            Quantity::ForceVector,
-            "force the journal exerts on main bearing shell j, engine frame",
-        )
-        .array(),
-        PortDef::output(
-            "mechanism_torque",
-            Quantity::Torque,
-            "torque of the throw forces about the crank axis, counterclockwise (driving) positive",
-        ),
-        PortDef::output(
-            "drive_torque",
-            Quantity::Torque,
-            "torque the dynamometer applies to hold the speed: drag_torque - mechanism_torque",
-        ),
-    ],
-};
+crate::ports! {
+    inputs {
+        throw_force: optional(Quantity::ForceVector, 0.0, "force the rod (or bobweight) of cylinder k exerts on its crank pin, in cylinder k's frame; open: \
+             nothing on the pin (a bare crankshaft)").array(),
+        drag_torque: summing(Quantity::Torque, "friction torques referred to the crank (summed)"),
+    }
+    outputs {
+        angle: output(Quantity::Angle, "cycle crank angle, 0 at firing TDC of the first cylinder in the firing order"),
+        speed: output(Quantity::AngularVelocity, "crankshaft angular velocity"),
+        throw_angle: output(Quantity::Angle, "crank angle of cylinder k from its own firing TDC, in [0, cycle)").array(),
+        main_load: output(Quantity::ForceVector, "force the journal exerts on main bearing shell j, engine frame").array(),
+        mechanism_torque: output(Quantity::Torque, "torque of the throw forces about the crank axis, counterclockwise (driving) positive"),
+        drive_torque: output(Quantity::Torque, "torque the dynamometer applies to hold the speed: drag_torque - mechanism_torque"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -171,6 +142,15 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: crankshaft\ncylinders: 4\nfiring_order: [1, 3, 4, 2]\ncrank_radius: 45 mm\n",
     schema,
+    roles: crate::block::Roles {
+        dynamometer_torque: Some(OUT.drive_torque),
+        teardown: crate::block::Teardown::Crankshaft {
+            throw_force: IN.throw_force,
+            throw_angle: OUT.throw_angle,
+            speed: OUT.speed,
+        },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -437,14 +417,14 @@ impl BlockSpec for CrankshaftSpec {
             })
             .collect();
 
-        let interface = Interface::from_table(&PORTS, |name| match name {
+        let interface = Interface::from_table_named(&PORTS, |name| match name {
             "throw_force" | "throw_angle" => n,
             "main_load" => mains,
             _ => 0,
         })
-        .section("kinematics", &["angle", "speed", "throw_angle[]"], &[])
-        .section("loads", &["main_load[]", "mechanism_torque"], &["throw_force[]"])
-        .section("torque", &["drive_torque"], &["throw_force[]", "drag_torque"]);
+        .section_named("kinematics", &["angle", "speed", "throw_angle[]"], &[])
+        .section_named("loads", &["main_load[]", "mechanism_torque"], &["throw_force[]"])
+        .section_named("torque", &["drive_torque"], &["throw_force[]", "drag_torque"]);
         let block = Crankshaft {
             speed_source: SpeedSource::Prescribed,
             crank_radius,
@@ -452,14 +432,14 @@ impl BlockSpec for CrankshaftSpec {
             axis_angle,
             offsets,
             throws,
-            in_throw_force: (1..=n).map(|k| interface.input(&format!("throw_force[{k}]"))).collect(),
-            in_drag_torque: interface.input("drag_torque"),
-            out_angle: interface.output("angle"),
-            out_speed: interface.output("speed"),
-            out_throw_angle: (1..=n).map(|k| interface.output(&format!("throw_angle[{k}]"))).collect(),
-            out_main_load: (1..=mains).map(|j| interface.output(&format!("main_load[{j}]"))).collect(),
-            out_mechanism_torque: interface.output("mechanism_torque"),
-            out_drive_torque: interface.output("drive_torque"),
+            in_throw_force: (1..=n).map(|k| interface.input_named(&format!("throw_force[{k}]"))).collect(),
+            in_drag_torque: interface.input_named("drag_torque"),
+            out_angle: interface.output_named("angle"),
+            out_speed: interface.output_named("speed"),
+            out_throw_angle: (1..=n).map(|k| interface.output_named(&format!("throw_angle[{k}]"))).collect(),
+            out_main_load: (1..=mains).map(|j| interface.output_named(&format!("main_load[{j}]"))).collect(),
+            out_mechanism_torque: interface.output_named("mechanism_torque"),
+            out_drive_torque: interface.output_named("drive_torque"),
             main_scratch: vec![[0.0; 2]; mains],
             interface,
         };

@@ -20,16 +20,16 @@ use std::f64::consts::PI;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_positive, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, EngineMode, Inputs,
-    Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    Interface, Outputs, Quantity, StepContext,
 };
 use crate::physics::cylinder_pressure::{
     bore_area, clearance_volume, fired_pressure, FiredCycle, MotoredCycle, WiebeCombustion, TYPICAL_MOTORED_EXPONENT,
 };
 use crate::physics::kinematics::SliderCrank;
 use crate::physics::table::{parse_xy_csv, PeriodicTable};
-use crate::registry::BlockType;
 use crate::units::{unit_list, Angle, Dimension, Energy, Length, Pressure, Ratio};
 
 /// Which pressure the cylinder outputs.
@@ -273,12 +273,12 @@ impl CylinderSpec {
             return Err(BuildError::param("trace", "model `trace` needs a pressure trace")
                 .valid("the path of a CSV of crank angle (deg) and pressure, or model `auto` / `motored`"));
         }
-        let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         let ports = CylinderPorts {
-            throw_angle: interface.input("throw_angle"),
-            piston_position: interface.input("piston_position"),
-            pressure: interface.output("pressure"),
-            volume: interface.output("volume"),
+            throw_angle: interface.input_named("throw_angle"),
+            piston_position: interface.input_named("piston_position"),
+            pressure: interface.output_named("pressure"),
+            volume: interface.output_named("volume"),
         };
         Ok(Cylinder {
             area,
@@ -422,17 +422,16 @@ impl Block for Cylinder {
     }
 }
 
-/// Ports of `cylinder`.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("throw_angle", Quantity::Angle, "crank angle from this cylinder's firing TDC, rad"),
-        PortDef::input("piston_position", Quantity::Length, "distance of the piston pin below its TDC position, m"),
-    ],
-    outputs: &[
-        PortDef::output("pressure", Quantity::Pressure, "absolute gas pressure in the cylinder, Pa"),
-        PortDef::output("volume", Quantity::Volume, "cylinder volume V_c + A s, in m3"),
-    ],
-};
+crate::ports! {
+    inputs {
+        throw_angle: input(Quantity::Angle, "crank angle from this cylinder's firing TDC, rad"),
+        piston_position: input(Quantity::Length, "distance of the piston pin below its TDC position, m"),
+    }
+    outputs {
+        pressure: output(Quantity::Pressure, "absolute gas pressure in the cylinder, Pa"),
+        volume: output(Quantity::Volume, "cylinder volume V_c + A s, in m3"),
+    }
+}
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
     <CylinderSpec as JsonSchema>::json_schema(g)
@@ -451,6 +450,10 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: cylinder\nbore: 131.01 mm\nstroke: 158 mm\ncompression_ratio: 17\nrod_length: 267.5 mm\n",
     schema,
+    roles: crate::block::Roles {
+        teardown: crate::block::Teardown::Cylinder { open_parameter: "model", open_value: "open" },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 #[cfg(test)]

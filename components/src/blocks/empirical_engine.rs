@@ -24,9 +24,10 @@ use std::sync::Arc;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError,
-    FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
 };
 use crate::physics::empirical::{
     displacement, fmep_to_power, mean_piston_speed, pnh_fmep, viscosity_scaling, ChenFlynn, FollowerType, PnhEngine,
@@ -34,7 +35,6 @@ use crate::physics::empirical::{
     PNH_REFERENCE_VISCOSITY,
 };
 use crate::physics::oil::Oil;
-use crate::registry::BlockType;
 use crate::units::{AngularVelocity, KinematicViscosity, Length, Pressure, Ratio, Temperature};
 
 /// The correlation.
@@ -287,94 +287,32 @@ pub struct EmpiricalEngineSpec {
     pub oil: String,
 }
 
-/// The port table, shared by every model.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("crank_speed", Quantity::AngularVelocity, "crankshaft speed, > 0"),
-        PortDef::optional(
-            "oil_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "oil temperature (pnh viscosity, schwarzmeier_reulein T_oil); open = the operating point's",
-        ),
-        PortDef::optional(
-            "peak_pressure",
-            Quantity::Pressure,
-            f64::NAN,
-            "peak cylinder pressure of the cycle, absolute (chen_flynn); open = the parameter chen_flynn.peak_pressure",
-        ),
-        PortDef::optional(
-            "intake_pressure",
-            Quantity::Pressure,
-            f64::NAN,
-            "intake manifold pressure, absolute (pnh); open = the parameter pnh.intake_pressure",
-        ),
-        PortDef::optional(
-            "mean_effective_pressure",
-            Quantity::Pressure,
-            f64::NAN,
-            "mean effective pressure, the load (schwarzmeier_reulein); open = its parameter",
-        ),
-        PortDef::optional(
-            "liner_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "cylinder liner temperature (schwarzmeier_reulein); open = its parameter or the oil temperature",
-        ),
-    ],
-    outputs: &[
-        PortDef::group_friction_power(
-            "crankshaft",
-            FrictionGroup::Crankshaft,
-            "friction power of the crankshaft group: main bearings and seals (pnh 003 eq 7.b)",
-        ),
-        PortDef::group_friction_power(
-            "power_cylinder",
-            FrictionGroup::PowerCylinder,
-            "friction power of the power-cylinder group: pistons, rings, con-rod bearings, gas loading (pnh 003 eqs 8.b, 9.b)",
-        ),
-        PortDef::group_friction_power(
-            "valvetrain",
-            FrictionGroup::Valvetrain,
-            "friction power of the valvetrain group (pnh 003 eq 10.b)",
-        ),
-        PortDef::group_friction_power(
-            "auxiliaries",
-            FrictionGroup::Auxiliaries,
-            "friction power of the auxiliaries: oil and water pump, alternator (pnh 003 eq 11)",
-        ),
-        PortDef::output(
-            "drag_torque",
-            Quantity::Torque,
-            "total friction power / crank_speed: the torque the crankshaft supplies for these losses",
-        ),
-        PortDef::diagnostic("fmep_crankshaft", Quantity::Pressure, "FMEP of the crankshaft group"),
-        PortDef::diagnostic(
-            "fmep_reciprocating",
-            Quantity::Pressure,
-            "FMEP of the power-cylinder group (003's reciprocating friction, with gas loading)",
-        ),
-        PortDef::diagnostic(
-            "fmep_gas_loading",
-            Quantity::Pressure,
-            "the gas-pressure loading part of fmep_reciprocating (pnh 003 eq 9.b; NaN for the other models)",
-        ),
-        PortDef::diagnostic("fmep_valvetrain", Quantity::Pressure, "FMEP of the valvetrain group"),
-        PortDef::diagnostic("fmep_auxiliaries", Quantity::Pressure, "FMEP of the auxiliaries group"),
-        PortDef::diagnostic("fmep_total", Quantity::Pressure, "FMEP of the whole engine (no pumping)"),
-        PortDef::diagnostic(
-            "pumping_mep",
-            Quantity::Pressure,
-            "pumping mean effective pressure, intake and exhaust (pnh 003 eqs 12-13; NaN for the other models)",
-        ),
-        PortDef::diagnostic(
-            "viscosity_scaling",
-            Quantity::Dimensionless,
-            "sqrt(nu/nu_0) of the pnh hydrodynamic terms (003 eq 4; NaN for the other models)",
-        ),
-        PortDef::diagnostic("mean_piston_speed", Quantity::Velocity, "mean piston speed 2 S n"),
-    ],
-};
+crate::ports! {
+    inputs {
+        crank_speed: input(Quantity::AngularVelocity, "crankshaft speed, > 0"),
+        oil_temperature: optional(Quantity::Temperature, f64::NAN, "oil temperature (pnh viscosity, schwarzmeier_reulein T_oil); open = the operating point's"),
+        peak_pressure: optional(Quantity::Pressure, f64::NAN, "peak cylinder pressure of the cycle, absolute (chen_flynn); open = the parameter chen_flynn.peak_pressure"),
+        intake_pressure: optional(Quantity::Pressure, f64::NAN, "intake manifold pressure, absolute (pnh); open = the parameter pnh.intake_pressure"),
+        mean_effective_pressure: optional(Quantity::Pressure, f64::NAN, "mean effective pressure, the load (schwarzmeier_reulein); open = its parameter"),
+        liner_temperature: optional(Quantity::Temperature, f64::NAN, "cylinder liner temperature (schwarzmeier_reulein); open = its parameter or the oil temperature"),
+    }
+    outputs {
+        crankshaft: group_friction_power(FrictionGroup::Crankshaft, "friction power of the crankshaft group: main bearings and seals (pnh 003 eq 7.b)"),
+        power_cylinder: group_friction_power(FrictionGroup::PowerCylinder, "friction power of the power-cylinder group: pistons, rings, con-rod bearings, gas loading (pnh 003 eqs 8.b, 9.b)"),
+        valvetrain: group_friction_power(FrictionGroup::Valvetrain, "friction power of the valvetrain group (pnh 003 eq 10.b)"),
+        auxiliaries: group_friction_power(FrictionGroup::Auxiliaries, "friction power of the auxiliaries: oil and water pump, alternator (pnh 003 eq 11)"),
+        drag_torque: output(Quantity::Torque, "total friction power / crank_speed: the torque the crankshaft supplies for these losses"),
+        fmep_crankshaft: diagnostic(Quantity::Pressure, "FMEP of the crankshaft group"),
+        fmep_reciprocating: diagnostic(Quantity::Pressure, "FMEP of the power-cylinder group (003's reciprocating friction, with gas loading)"),
+        fmep_gas_loading: diagnostic(Quantity::Pressure, "the gas-pressure loading part of fmep_reciprocating (pnh 003 eq 9.b; NaN for the other models)"),
+        fmep_valvetrain: diagnostic(Quantity::Pressure, "FMEP of the valvetrain group"),
+        fmep_auxiliaries: diagnostic(Quantity::Pressure, "FMEP of the auxiliaries group"),
+        fmep_total: diagnostic(Quantity::Pressure, "FMEP of the whole engine (no pumping)"),
+        pumping_mep: diagnostic(Quantity::Pressure, "pumping mean effective pressure, intake and exhaust (pnh 003 eqs 12-13; NaN for the other models)"),
+        viscosity_scaling: diagnostic(Quantity::Dimensionless, "sqrt(nu/nu_0) of the pnh hydrodynamic terms (003 eq 4; NaN for the other models)"),
+        mean_piston_speed: diagnostic(Quantity::Velocity, "mean piston speed 2 S n"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -407,6 +345,7 @@ pnh:
   compression_ratio: 9.0
 ",
     schema,
+    roles: crate::block::Roles { teardown: crate::block::Teardown::Kept, ..crate::block::Roles::PLAIN },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -622,33 +561,33 @@ impl EmpiricalEngineSpec {
                 self.schwarzmeier_reulein.as_ref().ok_or_else(|| self.missing())?.build(stroke)?
             }
         };
-        let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         let group_output = |g: FrictionGroup| match g {
-            FrictionGroup::Crankshaft => interface.output("crankshaft"),
-            FrictionGroup::PowerCylinder => interface.output("power_cylinder"),
-            FrictionGroup::Valvetrain => interface.output("valvetrain"),
-            FrictionGroup::Auxiliaries => interface.output("auxiliaries"),
+            FrictionGroup::Crankshaft => interface.output_named("crankshaft"),
+            FrictionGroup::PowerCylinder => interface.output_named("power_cylinder"),
+            FrictionGroup::Valvetrain => interface.output_named("valvetrain"),
+            FrictionGroup::Auxiliaries => interface.output_named("auxiliaries"),
         };
         let ports = Ports {
-            crank_speed: interface.input("crank_speed"),
-            oil_temperature: interface.input("oil_temperature"),
-            peak_pressure: interface.input("peak_pressure"),
-            intake_pressure: interface.input("intake_pressure"),
-            mean_effective_pressure: interface.input("mean_effective_pressure"),
-            liner_temperature: interface.input("liner_temperature"),
+            crank_speed: interface.input_named("crank_speed"),
+            oil_temperature: interface.input_named("oil_temperature"),
+            peak_pressure: interface.input_named("peak_pressure"),
+            intake_pressure: interface.input_named("intake_pressure"),
+            mean_effective_pressure: interface.input_named("mean_effective_pressure"),
+            liner_temperature: interface.input_named("liner_temperature"),
             group_power: FrictionGroup::ALL.map(group_output),
-            drag_torque: interface.output("drag_torque"),
+            drag_torque: interface.output_named("drag_torque"),
             fmep_group: [
-                interface.output("fmep_crankshaft"),
-                interface.output("fmep_reciprocating"),
-                interface.output("fmep_valvetrain"),
-                interface.output("fmep_auxiliaries"),
+                interface.output_named("fmep_crankshaft"),
+                interface.output_named("fmep_reciprocating"),
+                interface.output_named("fmep_valvetrain"),
+                interface.output_named("fmep_auxiliaries"),
             ],
-            fmep_gas_loading: interface.output("fmep_gas_loading"),
-            fmep_total: interface.output("fmep_total"),
-            pumping_mep: interface.output("pumping_mep"),
-            viscosity_scaling: interface.output("viscosity_scaling"),
-            mean_piston_speed: interface.output("mean_piston_speed"),
+            fmep_gas_loading: interface.output_named("fmep_gas_loading"),
+            fmep_total: interface.output_named("fmep_total"),
+            pumping_mep: interface.output_named("pumping_mep"),
+            viscosity_scaling: interface.output_named("viscosity_scaling"),
+            mean_piston_speed: interface.output_named("mean_piston_speed"),
         };
         Ok(EmpiricalEngine {
             interface,

@@ -50,9 +50,10 @@ use std::sync::Arc;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, Cost,
-    FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
 };
 use crate::blocks::bearing_thermal::{FilmThermal, FilmThermalSpec};
 use crate::physics::asperity::{composite_roughness, GreenwoodTripp};
@@ -69,7 +70,6 @@ use crate::physics::reynolds::{
     GridSettings, ReynoldsSolver, Speeds as HdSpeeds, Supply, SupplyHole,
 };
 use crate::physics::short_bearing::{quasi_steady, side_flow as short_bearing_side_flow, wedge_speed, BearingGeometry};
-use crate::registry::BlockType;
 use crate::units::{Angle, Length, Pressure, Ratio};
 
 /// How the bearing is modelled. The geometry and ports are the same for every fidelity.
@@ -275,103 +275,37 @@ impl JournalBearingSpec {
     }
 }
 
-/// The port table, shared by every fidelity.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input(
-            "load",
-            Quantity::ForceVector,
-            "force the journal exerts on the bearing shell, in a non-rotating frame (engine or cylinder frame)",
-        ),
-        PortDef::optional(
-            "journal_speed",
-            Quantity::AngularVelocity,
-            0.0,
-            "absolute angular velocity of the journal (open: 0, a journal that does not turn, like a piston pin)",
-        ),
-        PortDef::optional(
-            "housing_speed",
-            Quantity::AngularVelocity,
-            0.0,
-            "absolute angular velocity of the shell (the rod's for a big end); default 0",
-        ),
-        PortDef::optional(
-            "housing_angle",
-            Quantity::Angle,
-            0.0,
-            "orientation of the shell in the load frame (shell x axis from load x axis, counterclockwise); default 0",
-        ),
-        PortDef::optional(
-            "oil_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "oil temperature; open = the operating point's oil temperature",
-        ),
-        PortDef::optional(
-            "crank_speed",
-            Quantity::AngularVelocity,
-            f64::NAN,
-            "crankshaft speed that drag_torque is referred to; open = the operating point's speed",
-        ),
-    ],
-    outputs: &[
-        PortDef::output(
-            "friction_torque",
-            Quantity::Torque,
-            "friction torque on the journal, counterclockwise positive; opposes journal_speed - housing_speed",
-        ),
-        PortDef::friction_power("total friction power: shear + squeeze + contact (revolute: mu |F| R |omega_rel|)"),
-        PortDef::output(
-            "drag_torque",
-            Quantity::Torque,
-            "friction_power / crank_speed: the torque the crankshaft supplies for this loss",
-        ),
-        PortDef::diagnostic("load_magnitude", Quantity::Force, "magnitude of the load"),
-        PortDef::diagnostic(
-            "load_angle",
-            Quantity::Angle,
-            "direction of the load in the shell frame, counterclockwise from the shell x axis, in [0, 2 pi)",
-        ),
-        PortDef::diagnostic("eccentricity", Quantity::Dimensionless, "eccentricity ratio e/c (NaN for revolute)"),
-        PortDef::diagnostic(
-            "eccentricity_x",
-            Quantity::Dimensionless,
-            "journal centre x / c in the load frame (for orbit plots; NaN for revolute)",
-        ),
-        PortDef::diagnostic("eccentricity_y", Quantity::Dimensionless, "journal centre y / c in the load frame"),
-        PortDef::diagnostic(
-            "attitude_angle",
-            Quantity::Angle,
-            "angle from the load line to the line of centres, counterclockwise, in (-pi, pi]",
-        ),
-        PortDef::diagnostic("min_film_thickness", Quantity::Length, "minimum film c (1 - eps) (NaN for revolute)"),
-        PortDef::diagnostic("peak_pressure", Quantity::Pressure, "peak film pressure (NaN for revolute)"),
-        PortDef::diagnostic("shear_power", Quantity::Power, "shear (Couette + load couple) friction power"),
-        PortDef::diagnostic("squeeze_power", Quantity::Power, "squeeze film power W . de/dt"),
-        PortDef::diagnostic("contact_power", Quantity::Power, "asperity contact friction power"),
-        PortDef::diagnostic("contact_force", Quantity::Force, "load carried by asperity contact"),
-        PortDef::diagnostic(
-            "regime",
-            Quantity::Dimensionless,
-            "0 hydrodynamic (h_min > 3 sigma), 1 mixed, 2 boundary (h_min < sigma); NaN for revolute",
-        ),
-        PortDef::diagnostic(
-            "solver_iterations",
-            Quantity::Dimensionless,
-            "film solves of the last hd centre-velocity solve (0 for the closed-form fidelities)",
-        ),
-        PortDef::diagnostic(
-            "side_flow",
-            Quantity::VolumeFlow,
-            "oil leaving at the bearing edges (qss, map: short-bearing Couette flow; hd; NaN for revolute)",
-        ),
-        PortDef::diagnostic(
-            "film_temperature",
-            Quantity::Temperature,
-            "temperature the film viscosity is taken at: the oil temperature, plus the heat-balance rise if on",
-        ),
-    ],
-};
+crate::ports! {
+    inputs {
+        load: input(Quantity::ForceVector, "force the journal exerts on the bearing shell, in a non-rotating frame (engine or cylinder frame)"),
+        journal_speed: optional(Quantity::AngularVelocity, 0.0, "absolute angular velocity of the journal (open: 0, a journal that does not turn, like a piston pin)"),
+        housing_speed: optional(Quantity::AngularVelocity, 0.0, "absolute angular velocity of the shell (the rod's for a big end); default 0"),
+        housing_angle: optional(Quantity::Angle, 0.0, "orientation of the shell in the load frame (shell x axis from load x axis, counterclockwise); default 0"),
+        oil_temperature: optional(Quantity::Temperature, f64::NAN, "oil temperature; open = the operating point's oil temperature"),
+        crank_speed: optional(Quantity::AngularVelocity, f64::NAN, "crankshaft speed that drag_torque is referred to; open = the operating point's speed"),
+    }
+    outputs {
+        friction_torque: output(Quantity::Torque, "friction torque on the journal, counterclockwise positive; opposes journal_speed - housing_speed"),
+        friction_power: friction_power("total friction power: shear + squeeze + contact (revolute: mu |F| R |omega_rel|)"),
+        drag_torque: output(Quantity::Torque, "friction_power / crank_speed: the torque the crankshaft supplies for this loss"),
+        load_magnitude: diagnostic(Quantity::Force, "magnitude of the load"),
+        load_angle: diagnostic(Quantity::Angle, "direction of the load in the shell frame, counterclockwise from the shell x axis, in [0, 2 pi)"),
+        eccentricity: diagnostic(Quantity::Dimensionless, "eccentricity ratio e/c (NaN for revolute)"),
+        eccentricity_x: diagnostic(Quantity::Dimensionless, "journal centre x / c in the load frame (for orbit plots; NaN for revolute)"),
+        eccentricity_y: diagnostic(Quantity::Dimensionless, "journal centre y / c in the load frame"),
+        attitude_angle: diagnostic(Quantity::Angle, "angle from the load line to the line of centres, counterclockwise, in (-pi, pi]"),
+        min_film_thickness: diagnostic(Quantity::Length, "minimum film c (1 - eps) (NaN for revolute)"),
+        peak_pressure: diagnostic(Quantity::Pressure, "peak film pressure (NaN for revolute)"),
+        shear_power: diagnostic(Quantity::Power, "shear (Couette + load couple) friction power"),
+        squeeze_power: diagnostic(Quantity::Power, "squeeze film power W . de/dt"),
+        contact_power: diagnostic(Quantity::Power, "asperity contact friction power"),
+        contact_force: diagnostic(Quantity::Force, "load carried by asperity contact"),
+        regime: diagnostic(Quantity::Dimensionless, "0 hydrodynamic (h_min > 3 sigma), 1 mixed, 2 boundary (h_min < sigma); NaN for revolute"),
+        solver_iterations: diagnostic(Quantity::Dimensionless, "film solves of the last hd centre-velocity solve (0 for the closed-form fidelities)"),
+        side_flow: diagnostic(Quantity::VolumeFlow, "oil leaving at the bearing edges (qss, map: short-bearing Couette flow; hd; NaN for revolute)"),
+        film_temperature: diagnostic(Quantity::Temperature, "temperature the film viscosity is taken at: the oil temperature, plus the heat-balance rise if on"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -385,6 +319,20 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: journal_bearing\ndiameter: 108 mm\nwidth: 37 mm\nclearance: 45 um\n",
     schema,
+    roles: crate::block::Roles {
+        report: crate::block::ReportFeeds {
+            journal_bearing: Some(crate::block::BearingTraces {
+                eccentricity_x: OUT.eccentricity_x,
+                eccentricity_y: OUT.eccentricity_y,
+                eccentricity: OUT.eccentricity,
+                min_film_thickness: OUT.min_film_thickness,
+                peak_pressure: OUT.peak_pressure,
+            }),
+            films: &[],
+            solver_iterations: Some(OUT.solver_iterations),
+        },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -444,7 +392,7 @@ impl BlockSpec for JournalBearingSpec {
                 samples: peak_samples(),
             })
         };
-        let mut interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let mut interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         let model = match self.fidelity {
             Fidelity::Revolute => Model::Revolute {
                 friction_coefficient: require_non_negative("friction_coefficient", self.friction_coefficient.si())?,
@@ -528,7 +476,7 @@ impl BlockSpec for JournalBearingSpec {
                 }))
             }
         };
-        let o = |n: &str| interface.output(n);
+        let o = |n: &str| interface.output_named(n);
         let outputs = OutputIndex {
             friction_torque: o("friction_torque"),
             friction_power: o("friction_power"),
@@ -554,12 +502,12 @@ impl BlockSpec for JournalBearingSpec {
             name: ctx.block_name.to_string(),
             radius,
             model,
-            in_load: interface.input("load"),
-            in_journal_speed: interface.input("journal_speed"),
-            in_housing_speed: interface.input("housing_speed"),
-            in_housing_angle: interface.input("housing_angle"),
-            in_oil_temperature: interface.input("oil_temperature"),
-            in_crank_speed: interface.input("crank_speed"),
+            in_load: interface.input_named("load"),
+            in_journal_speed: interface.input_named("journal_speed"),
+            in_housing_speed: interface.input_named("housing_speed"),
+            in_housing_angle: interface.input_named("housing_angle"),
+            in_oil_temperature: interface.input_named("oil_temperature"),
+            in_crank_speed: interface.input_named("crank_speed"),
             out: outputs,
             interface,
             warnings: Vec::new(),
@@ -1514,7 +1462,7 @@ pub(crate) mod tests {
         }
         let m = run_with_state(map.as_mut(), &ctx, &x, &inputs);
         let idx = |name: &str| -> usize {
-            let o = iface.output(name);
+            let o = iface.output_named(name);
             iface.outputs[..o].iter().map(|p| p.quantity.width()).sum()
         };
         let (eq, em) = (q[idx("eccentricity")], m[idx("eccentricity")]);
@@ -1578,7 +1526,7 @@ pub(crate) mod tests {
                 build_with_oil(&format!("type: journal_bearing\nfidelity: {fidelity}\nhd_grid: [24, 4]\n{GEOMETRY}"));
             let iface = b.interface().clone();
             let idx = |name: &str| -> usize {
-                let o = iface.output(name);
+                let o = iface.output_named(name);
                 iface.outputs[..o].iter().map(|p| p.quantity.width()).sum()
             };
             let mut x = [0.0, -0.3];

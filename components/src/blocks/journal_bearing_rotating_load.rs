@@ -24,6 +24,7 @@
 mod tests {
     use std::f64::consts::PI;
 
+    use crate::blocks::journal_bearing::OUT;
     use crate::physics::reynolds::{BearingGeometry, BearingProblem, Cavitation, GridSettings, ReynoldsSolver, Speeds};
     use crate::physics::short_bearing::{self, BearingGeometry as ShortGeometry};
     use crate::test_support::{build_block, BlockStepper};
@@ -54,7 +55,7 @@ mod tests {
         let h = s.step_time();
         let total = (revolutions * 2.0 * PI / omega_load.abs() / h).ceil() as usize;
         let last = (2.0 * PI / omega_load.abs() / h).ceil() as usize;
-        let (ex, ey) = (s.output("eccentricity_x"), s.output("eccentricity_y"));
+        let (ex, ey) = (s.output(OUT.eccentricity_x), s.output(OUT.eccentricity_y));
         let (mut lo, mut hi, mut angle_sum, mut n) = (f64::INFINITY, 0.0f64, 0.0, 0.0);
         for k in 0..total {
             let t = s.time();

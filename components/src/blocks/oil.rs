@@ -11,15 +11,15 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, Block, BlockError, BlockSpec, BuildContext, BuildError,
-    Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+    Inputs, Interface, Outputs, Quantity, StepContext,
 };
 use crate::physics::oil::{
     find_grade, grades, LinearDensity, Oil, Vogel, ASSUMED_GRADE_DENSITY, DENSITY_REFERENCE_TEMPERATURE,
     TYPICAL_EXPANSION_COEFFICIENT, TYPICAL_PRESSURE_VISCOSITY,
 };
-use crate::registry::BlockType;
 use crate::units::{Density, InversePressure, InverseTemperature, KinematicViscosity, Ratio, TemperatureDifference};
 
 /// Smallest Vogel theta2 accepted, K: the law has a pole at `T = -theta2` degC, which must lie
@@ -204,12 +204,12 @@ impl OilSpec {
 impl BlockSpec for OilSpec {
     fn build(&self, _ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
         let oil = self.make_oil()?;
-        let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         let ports = OilPorts {
-            temperature_in: interface.input("temperature"),
-            temperature: interface.output("temperature"),
-            viscosity: interface.output("viscosity"),
-            density: interface.output("density"),
+            temperature_in: interface.input_named("temperature"),
+            temperature: interface.output_named("temperature"),
+            viscosity: interface.output_named("viscosity"),
+            density: interface.output_named("density"),
         };
         Ok(Box::new(OilBlock { oil, interface, ports }))
     }
@@ -271,20 +271,16 @@ impl Block for OilBlock {
     }
 }
 
-/// Ports of `oil`.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[PortDef::optional(
-        "temperature",
-        Quantity::Temperature,
-        f64::NAN,
-        "oil temperature, K; open: the operating point's oil temperature",
-    )],
-    outputs: &[
-        PortDef::output("temperature", Quantity::Temperature, "the temperature the properties are taken at, K"),
-        PortDef::output("viscosity", Quantity::Viscosity, "high-shear dynamic viscosity (003 eq 6), Pa.s"),
-        PortDef::output("density", Quantity::Density, "density, kg/m3"),
-    ],
-};
+crate::ports! {
+    inputs {
+        temperature: optional(Quantity::Temperature, f64::NAN, "oil temperature, K; open: the operating point's oil temperature"),
+    }
+    outputs {
+        temperature: output(Quantity::Temperature, "the temperature the properties are taken at, K"),
+        viscosity: output(Quantity::Viscosity, "high-shear dynamic viscosity (003 eq 6), Pa.s"),
+        density: output(Quantity::Density, "density, kg/m3"),
+    }
+}
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
     <OilSpec as JsonSchema>::json_schema(g)
@@ -300,6 +296,7 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: oil\ngrade: SAE 15W-40\n",
     schema,
+    roles: crate::block::Roles { defines_oil: true, ..crate::block::Roles::PLAIN },
 };
 
 #[cfg(test)]

@@ -21,12 +21,12 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, Block, BlockError, BlockSpec, BuildContext, BuildError,
-    Inputs, Interface, OutputPhase, Outputs, PortDef, PortTable, Quantity, StepContext,
+    Inputs, Interface, OutputPhase, Outputs, Quantity, StepContext,
 };
 use crate::physics::engine_thermal::EngineThermal;
-use crate::registry::BlockType;
 use crate::units::{HeatCapacity, Power, Ratio, Temperature, ThermalConductance};
 
 fn default_oil_fraction() -> Ratio {
@@ -146,9 +146,9 @@ impl BlockSpec for OilThermalSpec {
         let model = self.model()?;
         let (oil_temperature, structure_temperature) =
             self.initial_temperatures(ctx.operating_point.oil_temperature)?;
-        let interface = Interface::from_table(&PORTS, |_| 0)
-            .section("temperature", &["oil_temperature", "structure_temperature"], &[])
-            .section(
+        let interface = Interface::from_table_named(&PORTS, |_| 0)
+            .section_named("temperature", &["oil_temperature", "structure_temperature"], &[])
+            .section_named(
                 "heat_balance",
                 &[
                     "friction_heat",
@@ -160,7 +160,7 @@ impl BlockSpec for OilThermalSpec {
                 ],
                 &["friction_power"],
             );
-        let o = |n: &str| interface.output(n);
+        let o = |n: &str| interface.output_named(n);
         let ports = [
             o("oil_temperature"),
             o("structure_temperature"),
@@ -171,7 +171,7 @@ impl BlockSpec for OilThermalSpec {
             o("oil_temperature_rate"),
             o("structure_temperature_rate"),
         ];
-        let friction_power = interface.input("friction_power");
+        let friction_power = interface.input_named("friction_power");
         Ok(Box::new(OilThermal { model, oil_temperature, structure_temperature, interface, ports, friction_power }))
     }
 }
@@ -231,32 +231,21 @@ impl Block for OilThermal {
     }
 }
 
-/// Ports of `oil_thermal`.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[PortDef::summing(
-        "friction_power",
-        Quantity::Power,
-        "friction power heating oil and structure: connect `*.friction_power -> <this>.friction_power`",
-    )],
-    outputs: &[
-        PortDef::output(
-            "oil_temperature",
-            Quantity::Temperature,
-            "oil (sump, gallery) temperature: connect to film blocks' `oil_temperature`",
-        ),
-        PortDef::output("structure_temperature", Quantity::Temperature, "engine structure temperature"),
-        PortDef::diagnostic("friction_heat", Quantity::Power, "friction power received"),
-        PortDef::diagnostic("oil_heat_flow", Quantity::Power, "net heat into the oil, C_o dT_o/dt"),
-        PortDef::diagnostic("structure_heat_flow", Quantity::Power, "net heat into the structure, C_s dT_s/dt"),
-        PortDef::diagnostic("coolant_heat_flow", Quantity::Power, "heat to the radiator circuit (thermostat open)"),
-        PortDef::diagnostic(
-            "oil_temperature_rate",
-            Quantity::Dimensionless,
-            "dT_o/dt the friction of the step causes, K/s (the warm-up study integrates its cycle mean)",
-        ),
-        PortDef::diagnostic("structure_temperature_rate", Quantity::Dimensionless, "dT_s/dt, K/s"),
-    ],
-};
+crate::ports! {
+    inputs {
+        friction_power: summing(Quantity::Power, "friction power heating oil and structure: connect `*.friction_power -> <this>.friction_power`"),
+    }
+    outputs {
+        oil_temperature: output(Quantity::Temperature, "oil (sump, gallery) temperature: connect to film blocks' `oil_temperature`"),
+        structure_temperature: output(Quantity::Temperature, "engine structure temperature"),
+        friction_heat: diagnostic(Quantity::Power, "friction power received"),
+        oil_heat_flow: diagnostic(Quantity::Power, "net heat into the oil, C_o dT_o/dt"),
+        structure_heat_flow: diagnostic(Quantity::Power, "net heat into the structure, C_s dT_s/dt"),
+        coolant_heat_flow: diagnostic(Quantity::Power, "heat to the radiator circuit (thermostat open)"),
+        oil_temperature_rate: diagnostic(Quantity::Dimensionless, "dT_o/dt the friction of the step causes, K/s (the warm-up study integrates its cycle mean)"),
+        structure_temperature_rate: diagnostic(Quantity::Dimensionless, "dT_s/dt, K/s"),
+    }
+}
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
     <OilThermalSpec as JsonSchema>::json_schema(g)
@@ -274,6 +263,7 @@ pub const TYPE: BlockType = BlockType {
     example: "type: oil_thermal\noil_heat_capacity: 7.7 kJ/K\nstructure_heat_capacity: 60 kJ/K\n\
               oil_structure_conductance: 60 W/K\n",
     schema,
+    roles: crate::block::Roles::PLAIN,
 };
 
 #[cfg(test)]

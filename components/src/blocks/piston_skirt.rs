@@ -41,10 +41,10 @@ use std::sync::Arc;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, show, Block, BlockError, BlockSpec, BlockWarning,
-    BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity,
-    StepContext,
+    BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
 };
 use crate::blocks::ring_pack::{profile_error, ProfileSpec, SurfaceSpec};
 use crate::physics::asperity::{effective_modulus, GreenwoodTripp};
@@ -53,7 +53,6 @@ use crate::physics::oil::Oil;
 use crate::physics::piston_dynamics::{PistonBody, Skirt, SkirtGeometry, SkirtLoads, SkirtSurfaces};
 use crate::physics::piston_friction::{petroff_shear_force, sign, skirt_hydrodynamic_friction};
 use crate::physics::ring_film::FaceProfile;
-use crate::registry::BlockType;
 use crate::units::{Angle, Length, Mass, MomentOfInertia, Ratio, Velocity};
 
 /// How the skirt is modelled.
@@ -177,88 +176,30 @@ pub struct PistonSkirtSpec {
     pub circumferential_intervals: Option<usize>,
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("piston_velocity", Quantity::Velocity, "piston velocity, positive towards the head"),
-        PortDef::optional(
-            "side_thrust",
-            Quantity::Force,
-            0.0,
-            "x-force of the liner on the piston that the mechanism needs (con-rod side_thrust); duty_parameter \
-             ignores the sign; open = 0",
-        ),
-        PortDef::optional(
-            "oil_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "liner oil temperature; open = the operating point's oil temperature",
-        ),
-        PortDef::optional(
-            "gas_force",
-            Quantity::Force,
-            0.0,
-            "mixed: gas force on the crown, positive towards the crank (con-rod gas_force); its moment about an \
-             offset pin tilts the piston; open = 0",
-        ),
-        PortDef::optional(
-            "piston_acceleration",
-            Quantity::Acceleration,
-            0.0,
-            "mixed: piston acceleration along +y (con-rod piston_acceleration), for the axial inertia; open = 0",
-        ),
-        PortDef::optional(
-            "ring_friction",
-            Quantity::Force,
-            0.0,
-            "mixed: axial friction of the rings on the piston, +y (ring_pack friction_force); open = 0",
-        ),
-    ],
-    outputs: &[
-        PortDef::output(
-            "friction_force",
-            Quantity::Force,
-            "axial friction force of the liner on the piston through the skirt, +y; opposes the velocity",
-        ),
-        PortDef::friction_power("-friction_force * piston_velocity"),
-        PortDef::diagnostic(
-            "hydrodynamic_friction",
-            Quantity::Force,
-            "film shear part of the friction force on the piston, +y (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic(
-            "asperity_friction",
-            Quantity::Force,
-            "asperity-contact part of the friction force on the piston, +y (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic("min_film", Quantity::Length, "least nominal gap of both pads (mixed; NaN otherwise)"),
-        PortDef::diagnostic(
-            "eccentricity_top",
-            Quantity::Length,
-            "lateral displacement of the piston axis at the skirt's top edge, +x (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic(
-            "eccentricity_bottom",
-            Quantity::Length,
-            "lateral displacement of the piston axis at the skirt's bottom edge, +x (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic(
-            "tilt",
-            Quantity::Angle,
-            "piston tilt (e_top - e_bottom)/skirt_length, positive with the top towards +x (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic(
-            "contact_force",
-            Quantity::Force,
-            "asperity normal force of both pads (mixed; NaN otherwise)",
-        ),
-        PortDef::diagnostic(
-            "regime",
-            Quantity::Dimensionless,
-            "0 hydrodynamic (h_min/sigma >= 3), 1 mixed, 2 boundary (h_min/sigma < 1); duty_parameter: 0",
-        ),
-    ],
-};
+crate::ports! {
+    inputs {
+        piston_velocity: input(Quantity::Velocity, "piston velocity, positive towards the head"),
+        side_thrust: optional(Quantity::Force, 0.0, "x-force of the liner on the piston that the mechanism needs (con-rod side_thrust); duty_parameter \
+             ignores the sign; open = 0"),
+        oil_temperature: optional(Quantity::Temperature, f64::NAN, "liner oil temperature; open = the operating point's oil temperature"),
+        gas_force: optional(Quantity::Force, 0.0, "mixed: gas force on the crown, positive towards the crank (con-rod gas_force); its moment about an \
+             offset pin tilts the piston; open = 0"),
+        piston_acceleration: optional(Quantity::Acceleration, 0.0, "mixed: piston acceleration along +y (con-rod piston_acceleration), for the axial inertia; open = 0"),
+        ring_friction: optional(Quantity::Force, 0.0, "mixed: axial friction of the rings on the piston, +y (ring_pack friction_force); open = 0"),
+    }
+    outputs {
+        friction_force: output(Quantity::Force, "axial friction force of the liner on the piston through the skirt, +y; opposes the velocity"),
+        friction_power: friction_power("-friction_force * piston_velocity"),
+        hydrodynamic_friction: diagnostic(Quantity::Force, "film shear part of the friction force on the piston, +y (mixed; NaN otherwise)"),
+        asperity_friction: diagnostic(Quantity::Force, "asperity-contact part of the friction force on the piston, +y (mixed; NaN otherwise)"),
+        min_film: diagnostic(Quantity::Length, "least nominal gap of both pads (mixed; NaN otherwise)"),
+        eccentricity_top: diagnostic(Quantity::Length, "lateral displacement of the piston axis at the skirt's top edge, +x (mixed; NaN otherwise)"),
+        eccentricity_bottom: diagnostic(Quantity::Length, "lateral displacement of the piston axis at the skirt's bottom edge, +x (mixed; NaN otherwise)"),
+        tilt: diagnostic(Quantity::Angle, "piston tilt (e_top - e_bottom)/skirt_length, positive with the top towards +x (mixed; NaN otherwise)"),
+        contact_force: diagnostic(Quantity::Force, "asperity normal force of both pads (mixed; NaN otherwise)"),
+        regime: diagnostic(Quantity::Dimensionless, "0 hydrodynamic (h_min/sigma >= 3), 1 mixed, 2 boundary (h_min/sigma < 1); duty_parameter: 0"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -272,6 +213,10 @@ pub const TYPE: BlockType = BlockType {
     ports: PORTS,
     example: "type: piston_skirt\nbore: 131 mm\nskirt_length: 55 mm\nclearance: 40 um\n",
     schema,
+    roles: crate::block::Roles {
+        report: crate::block::ReportFeeds { films: &[OUT.min_film], ..crate::block::ReportFeeds::NONE },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -415,7 +360,7 @@ impl BlockSpec for PistonSkirtSpec {
         let coefficient = require_positive("skirt_coefficient", self.skirt_coefficient.si())?;
         let exponent = require_range("skirt_exponent", self.skirt_exponent.si(), 0.0, 1.0)?;
         let oil = ctx.oil("oil", &self.oil)?;
-        let mut interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let mut interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         let model = match self.fidelity {
             Fidelity::DutyParameter => Model::DutyParameter,
             Fidelity::Mixed => {
@@ -437,22 +382,22 @@ impl BlockSpec for PistonSkirtSpec {
             oil,
             model,
             warnings: Vec::new(),
-            in_velocity: interface.input("piston_velocity"),
-            in_side_thrust: interface.input("side_thrust"),
-            in_oil_temperature: interface.input("oil_temperature"),
-            in_gas_force: interface.input("gas_force"),
-            in_acceleration: interface.input("piston_acceleration"),
-            in_ring_friction: interface.input("ring_friction"),
-            out_friction_force: interface.output("friction_force"),
-            out_friction_power: interface.output("friction_power"),
-            out_hydrodynamic: interface.output("hydrodynamic_friction"),
-            out_asperity: interface.output("asperity_friction"),
-            out_min_film: interface.output("min_film"),
-            out_top: interface.output("eccentricity_top"),
-            out_bottom: interface.output("eccentricity_bottom"),
-            out_tilt: interface.output("tilt"),
-            out_contact: interface.output("contact_force"),
-            out_regime: interface.output("regime"),
+            in_velocity: interface.input_named("piston_velocity"),
+            in_side_thrust: interface.input_named("side_thrust"),
+            in_oil_temperature: interface.input_named("oil_temperature"),
+            in_gas_force: interface.input_named("gas_force"),
+            in_acceleration: interface.input_named("piston_acceleration"),
+            in_ring_friction: interface.input_named("ring_friction"),
+            out_friction_force: interface.output_named("friction_force"),
+            out_friction_power: interface.output_named("friction_power"),
+            out_hydrodynamic: interface.output_named("hydrodynamic_friction"),
+            out_asperity: interface.output_named("asperity_friction"),
+            out_min_film: interface.output_named("min_film"),
+            out_top: interface.output_named("eccentricity_top"),
+            out_bottom: interface.output_named("eccentricity_bottom"),
+            out_tilt: interface.output_named("tilt"),
+            out_contact: interface.output_named("contact_force"),
+            out_regime: interface.output_named("regime"),
             interface,
         }))
     }

@@ -230,8 +230,10 @@ const LOAD: PortDef = PortDef::optional(
     "engine load for the rail map (as the operating point's load); open = the operating point's load",
 );
 /// Output of every pump.
-const FRICTION_POWER: PortDef =
-    PortDef::friction_power("power taken from the crankshaft: pump shaft power / drive_efficiency, W, >= 0");
+const FRICTION_POWER: PortDef = PortDef::friction_power(
+    "friction_power",
+    "power taken from the crankshaft: pump shaft power / drive_efficiency, W, >= 0",
+);
 /// Output of every pump.
 const DRAG_TORQUE: PortDef = PortDef::output(
     "drag_torque",
@@ -250,13 +252,13 @@ pub mod oil_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{check_drive, crank_speed, drag_torque, one, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
+    use crate::block::BlockType;
     use crate::block::{
         require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-        Outputs, PortDef, PortTable, Quantity, StepContext,
+        Outputs, Quantity, StepContext,
     };
     use crate::physics::oil::Oil;
     use crate::physics::pumps::{self, OilPumpCoefficients};
-    use crate::registry::BlockType;
     use crate::units::{Pressure, Ratio};
 
     fn default_oil() -> String {
@@ -294,39 +296,21 @@ pub mod oil_pump {
         pub oil: String,
     }
 
-    /// The port table.
-    pub const PORTS: PortTable = PortTable {
-        inputs: &[
-            CRANK_SPEED,
-            PortDef::optional(
-                "oil_temperature",
-                Quantity::Temperature,
-                f64::NAN,
-                "oil temperature at the pump; open = the operating point's oil temperature",
-            ),
-        ],
-        outputs: &[
-            FRICTION_POWER,
-            DRAG_TORQUE,
-            PortDef::diagnostic(
-                "pump_pressure",
-                Quantity::Pressure,
-                "delivery pressure: rising as n^2 mu^k3, capped at relief_pressure",
-            ),
-            PortDef::diagnostic(
-                "relief_open",
-                Quantity::Dimensionless,
-                "1 while the relief valve is open (pressure at its setting), else 0",
-            ),
-            PortDef::diagnostic(
-                "equivalent_flow",
-                Quantity::VolumeFlow,
-                "pump shaft power / pump_pressure: the delivered flow divided by the pump efficiency",
-            ),
-            PortDef::diagnostic("oil_viscosity", Quantity::Viscosity, "low-shear dynamic viscosity of the oil (mu)"),
-            PUMP_SPEED,
-        ],
-    };
+    crate::ports! {
+        inputs {
+            crank_speed: like(CRANK_SPEED),
+            oil_temperature: optional(Quantity::Temperature, f64::NAN, "oil temperature at the pump; open = the operating point's oil temperature"),
+        }
+        outputs {
+            friction_power: like(FRICTION_POWER),
+            drag_torque: like(DRAG_TORQUE),
+            pump_pressure: diagnostic(Quantity::Pressure, "delivery pressure: rising as n^2 mu^k3, capped at relief_pressure"),
+            relief_open: diagnostic(Quantity::Dimensionless, "1 while the relief valve is open (pressure at its setting), else 0"),
+            equivalent_flow: diagnostic(Quantity::VolumeFlow, "pump shaft power / pump_pressure: the delivered flow divided by the pump efficiency"),
+            oil_viscosity: diagnostic(Quantity::Viscosity, "low-shear dynamic viscosity of the oil (mu)"),
+            pump_speed: like(PUMP_SPEED),
+        }
+    }
 
     /// Catalogue entry.
     pub const TYPE: BlockType = BlockType {
@@ -338,6 +322,7 @@ pub mod oil_pump {
         ports: PORTS,
         example: "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
         schema,
+        roles: crate::block::Roles::PLAIN,
     };
 
     fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -356,22 +341,22 @@ pub mod oil_pump {
             let relief_pressure = require_positive("relief_pressure", self.relief_pressure.si())?;
             let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
             let oil = ctx.oil("oil", &self.oil)?;
-            let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
             Ok(Box::new(OilPump {
                 coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 },
                 relief_pressure,
                 drive_ratio,
                 drive_efficiency,
                 oil,
-                in_crank_speed: interface.input("crank_speed"),
-                in_oil_temperature: interface.input("oil_temperature"),
-                out_friction_power: interface.output("friction_power"),
-                out_drag_torque: interface.output("drag_torque"),
-                out_pump_pressure: interface.output("pump_pressure"),
-                out_relief_open: interface.output("relief_open"),
-                out_equivalent_flow: interface.output("equivalent_flow"),
-                out_oil_viscosity: interface.output("oil_viscosity"),
-                out_pump_speed: interface.output("pump_speed"),
+                in_crank_speed: interface.input_named("crank_speed"),
+                in_oil_temperature: interface.input_named("oil_temperature"),
+                out_friction_power: interface.output_named("friction_power"),
+                out_drag_torque: interface.output_named("drag_torque"),
+                out_pump_pressure: interface.output_named("pump_pressure"),
+                out_relief_open: interface.output_named("relief_open"),
+                out_equivalent_flow: interface.output_named("equivalent_flow"),
+                out_oil_viscosity: interface.output_named("oil_viscosity"),
+                out_pump_speed: interface.output_named("pump_speed"),
                 interface,
             }))
         }
@@ -448,12 +433,12 @@ pub mod coolant_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{check_drive, crank_speed, drag_torque, one, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
+    use crate::block::BlockType;
     use crate::block::{
         require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-        Outputs, PortDef, PortTable, Quantity, StepContext,
+        Outputs, Quantity, StepContext,
     };
     use crate::physics::pumps::{self, CoolantPumpCoefficients};
-    use crate::registry::BlockType;
     use crate::units::{Ratio, Viscosity};
 
     /// An engine coolant (water) pump: 002 eq 27, `N = k1 (k2 n)^3 / mu_cool` (n the pump
@@ -478,19 +463,17 @@ pub mod coolant_pump {
         pub drive_efficiency: Ratio,
     }
 
-    /// The port table.
-    pub const PORTS: PortTable = PortTable {
-        inputs: &[
-            CRANK_SPEED,
-            PortDef::optional(
-                "coolant_viscosity",
-                Quantity::Viscosity,
-                f64::NAN,
-                "coolant dynamic viscosity (from a thermal model); open = the coolant_viscosity parameter",
-            ),
-        ],
-        outputs: &[FRICTION_POWER, DRAG_TORQUE, PUMP_SPEED],
-    };
+    crate::ports! {
+        inputs {
+            crank_speed: like(CRANK_SPEED),
+            coolant_viscosity: optional(Quantity::Viscosity, f64::NAN, "coolant dynamic viscosity (from a thermal model); open = the coolant_viscosity parameter"),
+        }
+        outputs {
+            friction_power: like(FRICTION_POWER),
+            drag_torque: like(DRAG_TORQUE),
+            pump_speed: like(PUMP_SPEED),
+        }
+    }
 
     /// Catalogue entry.
     pub const TYPE: BlockType = BlockType {
@@ -502,6 +485,7 @@ pub mod coolant_pump {
         ports: PORTS,
         example: "type: coolant_pump\nk1: 3.97e-5\nk2: 0.05657\ncoolant_viscosity: 1 mPa.s\n",
         schema,
+        roles: crate::block::Roles::PLAIN,
     };
 
     fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -515,17 +499,17 @@ pub mod coolant_pump {
                 CoolantPumpCoefficients { k1: require_positive("k1", self.k1)?, k2: require_positive("k2", self.k2)? };
             let coolant_viscosity = require_positive("coolant_viscosity", self.coolant_viscosity.si())?;
             let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
             Ok(Box::new(CoolantPump {
                 coefficients,
                 coolant_viscosity,
                 drive_ratio,
                 drive_efficiency,
-                in_crank_speed: interface.input("crank_speed"),
-                in_coolant_viscosity: interface.input("coolant_viscosity"),
-                out_friction_power: interface.output("friction_power"),
-                out_drag_torque: interface.output("drag_torque"),
-                out_pump_speed: interface.output("pump_speed"),
+                in_crank_speed: interface.input_named("crank_speed"),
+                in_coolant_viscosity: interface.input_named("coolant_viscosity"),
+                out_friction_power: interface.output_named("friction_power"),
+                out_drag_torque: interface.output_named("drag_torque"),
+                out_pump_speed: interface.output_named("pump_speed"),
                 interface,
             }))
         }
@@ -587,12 +571,12 @@ pub mod fuel_pump {
         check_drive, crank_speed, drag_torque, load_input, one, rail_pressure_at, RailMapSpec, RailPressure, WarnOnce,
         CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD, PUMP_SPEED,
     };
+    use crate::block::BlockType;
     use crate::block::{
         require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockWarning, BuildContext,
-        BuildError, EngineMode, FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+        BuildError, EngineMode, FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
     };
     use crate::physics::pumps;
-    use crate::registry::BlockType;
     use crate::units::{Mass, Pressure, Ratio, Viscosity};
 
     /// A high-pressure fuel pump by 002 eq 26, `N = k1 P_rail m_f^k2 / mu_fuel` (P_rail in Pa,
@@ -632,16 +616,18 @@ pub mod fuel_pump {
         pub drive_efficiency: Ratio,
     }
 
-    /// The port table.
-    pub const PORTS: PortTable = PortTable {
-        inputs: &[CRANK_SPEED, LOAD],
-        outputs: &[
-            FRICTION_POWER,
-            DRAG_TORQUE,
-            PortDef::diagnostic("rail_pressure", Quantity::Pressure, "rail pressure P_rail the pump delivers"),
-            PUMP_SPEED,
-        ],
-    };
+    crate::ports! {
+        inputs {
+            crank_speed: like(CRANK_SPEED),
+            load: like(LOAD),
+        }
+        outputs {
+            friction_power: like(FRICTION_POWER),
+            drag_torque: like(DRAG_TORQUE),
+            rail_pressure: diagnostic(Quantity::Pressure, "rail pressure P_rail the pump delivers"),
+            pump_speed: like(PUMP_SPEED),
+        }
+    }
 
     /// Catalogue entry.
     pub const TYPE: BlockType = BlockType {
@@ -654,6 +640,7 @@ pub mod fuel_pump {
         example: "type: fuel_pump\nk1: 1.41e-3\nk2: 1.0\nfuel_viscosity: 2.5 mPa.s\nfuel_per_cycle: 0.03 g\n\
                   cylinders: 4\nrail_pressure: 1600 bar\n",
         schema,
+        roles: crate::block::Roles::PLAIN,
     };
 
     fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -677,7 +664,7 @@ pub mod fuel_pump {
             }
             let rail = RailPressure::build(self.rail_pressure, self.rail_map.as_ref())?;
             let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
             Ok(Box::new(FuelPump {
                 k1,
                 k2,
@@ -689,12 +676,12 @@ pub mod fuel_pump {
                 drive_efficiency,
                 drive_ratio,
                 map_warning: WarnOnce::default(),
-                in_crank_speed: interface.input("crank_speed"),
-                in_load: interface.input("load"),
-                out_friction_power: interface.output("friction_power"),
-                out_drag_torque: interface.output("drag_torque"),
-                out_rail_pressure: interface.output("rail_pressure"),
-                out_pump_speed: interface.output("pump_speed"),
+                in_crank_speed: interface.input_named("crank_speed"),
+                in_load: interface.input_named("load"),
+                out_friction_power: interface.output_named("friction_power"),
+                out_drag_torque: interface.output_named("drag_torque"),
+                out_rail_pressure: interface.output_named("rail_pressure"),
+                out_pump_speed: interface.output_named("pump_speed"),
                 interface,
             }))
         }
@@ -778,12 +765,12 @@ pub mod common_rail_pump {
         check_drive, crank_speed, drag_torque, load_input, one, rail_pressure_at, RailMapSpec, RailPressure, WarnOnce,
         CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD, PUMP_SPEED,
     };
+    use crate::block::BlockType;
     use crate::block::{
         require_positive, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, FrictionGroup, Inputs,
-        Interface, Outputs, PortDef, PortTable, Quantity, StepContext,
+        Interface, Outputs, Quantity, StepContext,
     };
     use crate::physics::pumps::{self, COMMON_RAIL_DELIVERY_PER_REVOLUTION_004};
-    use crate::registry::BlockType;
     use crate::units::{Pressure, Ratio, Volume};
 
     /// 004 eq 19's pump: 0.5388 cm3 per crankshaft revolution over the pump efficiency.
@@ -817,21 +804,19 @@ pub mod common_rail_pump {
         pub drive_efficiency: Ratio,
     }
 
-    /// The port table.
-    pub const PORTS: PortTable = PortTable {
-        inputs: &[CRANK_SPEED, LOAD],
-        outputs: &[
-            FRICTION_POWER,
-            DRAG_TORQUE,
-            PortDef::diagnostic("rail_pressure", Quantity::Pressure, "rail pressure p_rail the pump delivers"),
-            PortDef::diagnostic(
-                "equivalent_flow",
-                Quantity::VolumeFlow,
-                "delivered flow divided by the pump efficiency, delivery_per_revolution * pump revolutions per second",
-            ),
-            PUMP_SPEED,
-        ],
-    };
+    crate::ports! {
+        inputs {
+            crank_speed: like(CRANK_SPEED),
+            load: like(LOAD),
+        }
+        outputs {
+            friction_power: like(FRICTION_POWER),
+            drag_torque: like(DRAG_TORQUE),
+            rail_pressure: diagnostic(Quantity::Pressure, "rail pressure p_rail the pump delivers"),
+            equivalent_flow: diagnostic(Quantity::VolumeFlow, "delivered flow divided by the pump efficiency, delivery_per_revolution * pump revolutions per second"),
+            pump_speed: like(PUMP_SPEED),
+        }
+    }
 
     /// Catalogue entry.
     pub const TYPE: BlockType = BlockType {
@@ -844,6 +829,7 @@ pub mod common_rail_pump {
         example: "type: common_rail_pump\nrail_map:\n  speeds: [1000 rpm, 2500 rpm]\n  loads: [0, 1]\n  \
                   pressures: [[300 bar, 900 bar], [600 bar, 1600 bar]]\n",
         schema,
+        roles: crate::block::Roles::PLAIN,
     };
 
     fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -857,20 +843,20 @@ pub mod common_rail_pump {
                 require_positive("delivery_per_revolution", self.delivery_per_revolution.si())?;
             let rail = RailPressure::build(self.rail_pressure, self.rail_map.as_ref())?;
             let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table(&PORTS, |_| 0).single_section();
+            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
             Ok(Box::new(CommonRailPump {
                 delivery_per_revolution,
                 rail,
                 drive_ratio,
                 drive_efficiency,
                 map_warning: WarnOnce::default(),
-                in_crank_speed: interface.input("crank_speed"),
-                in_load: interface.input("load"),
-                out_friction_power: interface.output("friction_power"),
-                out_drag_torque: interface.output("drag_torque"),
-                out_rail_pressure: interface.output("rail_pressure"),
-                out_equivalent_flow: interface.output("equivalent_flow"),
-                out_pump_speed: interface.output("pump_speed"),
+                in_crank_speed: interface.input_named("crank_speed"),
+                in_load: interface.input_named("load"),
+                out_friction_power: interface.output_named("friction_power"),
+                out_drag_torque: interface.output_named("drag_torque"),
+                out_rail_pressure: interface.output_named("rail_pressure"),
+                out_equivalent_flow: interface.output_named("equivalent_flow"),
+                out_pump_speed: interface.output_named("pump_speed"),
                 interface,
             }))
         }
@@ -936,12 +922,12 @@ pub(crate) mod tests {
     use std::f64::consts::PI;
     use std::sync::Arc;
 
+    use crate::block::BlockType;
     use crate::block::{
         Block, BlockError, BlockSpec, BuildContext, BuildError, EngineMode, FrictionGroup, Inputs, OperatingPoint,
         Outputs, StepContext,
     };
     use crate::physics::oil::{self, LinearDensity, Oil, Vogel};
-    use crate::registry::BlockType;
 
     pub(crate) fn rpm(n: f64) -> f64 {
         n * 2.0 * PI / 60.0
@@ -1019,7 +1005,7 @@ pub(crate) mod tests {
 
     /// The value of output `name`.
     pub(crate) fn output(block: &dyn Block, values: &[f64], name: &str) -> f64 {
-        values[block.interface().output(name)]
+        values[block.interface().output_named(name)]
     }
 
     /// Every output is finite, friction_power >= 0 and drag_torque * crank_speed equals it.

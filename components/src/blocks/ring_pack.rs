@@ -50,10 +50,10 @@ use std::sync::Arc;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, show, Block, BlockError, BlockSpec, BlockWarning,
-    BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, PortDef, PortTable, Quantity,
-    StepContext,
+    BuildContext, BuildError, Cost, FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
 };
 use crate::physics::asperity::{effective_modulus, GreenwoodTripp};
 use crate::physics::flow_factors::shear_flow_weight;
@@ -68,7 +68,6 @@ use crate::physics::ring_film::{
     ProfileError, RingFace, RingTwist, SolverLimits, TaperContact,
 };
 use crate::physics::ring_gas::{RingPackGas, GAS_CONSTANT_AIR};
-use crate::registry::BlockType;
 use crate::units::{
     Angle, Area, Density, Force, InverseTemperature, Length, Pressure, Ratio, Temperature, Velocity, Volume,
 };
@@ -625,83 +624,29 @@ pub struct RingPackSpec {
     pub numerics: RingPackNumerics,
 }
 
-/// The port table, shared by every fidelity.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("piston_velocity", Quantity::Velocity, "piston velocity, positive towards the head"),
-        PortDef::input("gas_pressure", Quantity::Pressure, "cylinder pressure, absolute"),
-        PortDef::optional(
-            "oil_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "liner oil temperature; open = the operating point's oil temperature",
-        ),
-        PortDef::optional(
-            "piston_position",
-            Quantity::Length,
-            0.0,
-            "piston pin distance below TDC (fidelity mixed: where the rings are on the liner, for a starved supply \
-             and a liner temperature profile)",
-        ),
-    ],
-    outputs: &[
-        PortDef::output(
-            "friction_force",
-            Quantity::Force,
-            "axial friction force of the liner on the piston through the rings, +y; opposes the velocity",
-        ),
-        PortDef::friction_power("-friction_force * piston_velocity"),
-        PortDef::diagnostic(
-            "ring_friction_force",
-            Quantity::Force,
-            "axial friction force of ring r on the piston (NaN with fidelity empirical, which gives the pack total)",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "friction_coefficient",
-            Quantity::Dimensionless,
-            "friction coefficient of the top ring (NaN with fidelity empirical)",
-        ),
-        PortDef::diagnostic(
-            "ring_hydrodynamic_friction",
-            Quantity::Force,
-            "hydrodynamic (film shear) part of ring r's friction force on the piston, +y (mixed; NaN otherwise)",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "ring_asperity_friction",
-            Quantity::Force,
-            "asperity-contact part of ring r's friction force on the piston, +y (mixed; NaN otherwise)",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "ring_min_film",
-            Quantity::Length,
-            "minimum film thickness of ring r (mixed; NaN otherwise)",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "ring_regime",
-            Quantity::Dimensionless,
-            "lubrication regime of ring r: 0 hydrodynamic (h/sigma >= 3), 1 mixed, 2 boundary (h/sigma < 1); \
-             duty_parameter: 0 above D_cr, 1 below, 2 at rest; empirical: NaN",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "ring_film_left",
-            Quantity::Length,
-            "oil film ring r leaves on the liner behind it (mixed; NaN otherwise)",
-        )
-        .array(),
-        PortDef::diagnostic(
-            "ring_twist",
-            Quantity::Angle,
-            "twist angle of ring r's section, positive opening the face's lower edge (mixed with `twist`; 0 for a \
-             rigid mixed ring; NaN otherwise)",
-        )
-        .array(),
-    ],
-};
+crate::ports! {
+    inputs {
+        piston_velocity: input(Quantity::Velocity, "piston velocity, positive towards the head"),
+        gas_pressure: input(Quantity::Pressure, "cylinder pressure, absolute"),
+        oil_temperature: optional(Quantity::Temperature, f64::NAN, "liner oil temperature; open = the operating point's oil temperature"),
+        piston_position: optional(Quantity::Length, 0.0, "piston pin distance below TDC (fidelity mixed: where the rings are on the liner, for a starved supply \
+             and a liner temperature profile)"),
+    }
+    outputs {
+        friction_force: output(Quantity::Force, "axial friction force of the liner on the piston through the rings, +y; opposes the velocity"),
+        friction_power: friction_power("-friction_force * piston_velocity"),
+        ring_friction_force: diagnostic(Quantity::Force, "axial friction force of ring r on the piston (NaN with fidelity empirical, which gives the pack total)").array(),
+        friction_coefficient: diagnostic(Quantity::Dimensionless, "friction coefficient of the top ring (NaN with fidelity empirical)"),
+        ring_hydrodynamic_friction: diagnostic(Quantity::Force, "hydrodynamic (film shear) part of ring r's friction force on the piston, +y (mixed; NaN otherwise)").array(),
+        ring_asperity_friction: diagnostic(Quantity::Force, "asperity-contact part of ring r's friction force on the piston, +y (mixed; NaN otherwise)").array(),
+        ring_min_film: diagnostic(Quantity::Length, "minimum film thickness of ring r (mixed; NaN otherwise)").array(),
+        ring_regime: diagnostic(Quantity::Dimensionless, "lubrication regime of ring r: 0 hydrodynamic (h/sigma >= 3), 1 mixed, 2 boundary (h/sigma < 1); \
+             duty_parameter: 0 above D_cr, 1 below, 2 at rest; empirical: NaN").array(),
+        ring_film_left: diagnostic(Quantity::Length, "oil film ring r leaves on the liner behind it (mixed; NaN otherwise)").array(),
+        ring_twist: diagnostic(Quantity::Angle, "twist angle of ring r's section, positive opening the face's lower edge (mixed with `twist`; 0 for a \
+             rigid mixed ring; NaN otherwise)").array(),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -718,6 +663,10 @@ pub const TYPE: BlockType = BlockType {
               - {name: second, axial_width: 2.5 mm, tangential_force: 20 N}\n  \
               - {name: oil_control, axial_width: 3 mm, tangential_force: 84 N}\n",
     schema,
+    roles: crate::block::Roles {
+        report: crate::block::ReportFeeds { films: &[OUT.ring_min_film], ..crate::block::ReportFeeds::NONE },
+        ..crate::block::Roles::PLAIN
+    },
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -1386,7 +1335,7 @@ impl BlockSpec for RingPackSpec {
             }
         };
         let mut model = model;
-        let mut interface = Interface::from_table(&PORTS, |_| ring_count).single_section();
+        let mut interface = Interface::from_table_named(&PORTS, |_| ring_count).single_section();
         if let Model::Mixed(m) = &mut model {
             for r in 1..=ring_count {
                 interface = interface.state(&format!("min_film[{r}]"), Quantity::Length);
@@ -1409,19 +1358,19 @@ impl BlockSpec for RingPackSpec {
                 }
             }
         }
-        let outputs = |name: &str| (1..=ring_count).map(|r| interface.output(&format!("{name}[{r}]"))).collect();
+        let outputs = |name: &str| (1..=ring_count).map(|r| interface.output_named(&format!("{name}[{r}]"))).collect();
         Ok(Box::new(RingPack {
             bore,
             crankcase_pressure,
             regularisation_velocity,
-            in_velocity: interface.input("piston_velocity"),
-            in_gas_pressure: interface.input("gas_pressure"),
-            in_oil_temperature: interface.input("oil_temperature"),
-            in_piston_position: interface.input("piston_position"),
-            out_friction_force: interface.output("friction_force"),
-            out_friction_power: interface.output("friction_power"),
+            in_velocity: interface.input_named("piston_velocity"),
+            in_gas_pressure: interface.input_named("gas_pressure"),
+            in_oil_temperature: interface.input_named("oil_temperature"),
+            in_piston_position: interface.input_named("piston_position"),
+            out_friction_force: interface.output_named("friction_force"),
+            out_friction_power: interface.output_named("friction_power"),
             out_ring_force: outputs("ring_friction_force"),
-            out_friction_coefficient: interface.output("friction_coefficient"),
+            out_friction_coefficient: interface.output_named("friction_coefficient"),
             out_hydrodynamic: outputs("ring_hydrodynamic_friction"),
             out_asperity: outputs("ring_asperity_friction"),
             out_min_film: outputs("ring_min_film"),

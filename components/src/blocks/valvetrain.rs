@@ -70,10 +70,10 @@ use std::sync::Arc;
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
+use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, show, Block, BlockError, BlockSpec, BlockWarning,
-    BuildContext, BuildError, FrictionGroup, Inputs, Interface, Outputs, OwnPhase, PortDef, PortTable, Quantity,
-    StepContext,
+    BuildContext, BuildError, FrictionGroup, Inputs, Interface, Outputs, OwnPhase, Quantity, StepContext,
 };
 use crate::physics::cam::{
     spring_force, CamLift, CamProfile, ContactGeometry, FollowerFace, FollowerGeometry, PeriodicCubicSpline,
@@ -86,7 +86,6 @@ use crate::physics::contact::{
 use crate::physics::oil::Oil;
 use crate::physics::piston_friction::regularised_sign;
 use crate::physics::table::parse_xy_csv;
-use crate::registry::BlockType;
 use crate::units::{Angle, Area, Dimension, Force, Length, Mass, Pressure, Ratio, Stiffness, Velocity};
 
 /// The follower arrangement.
@@ -429,76 +428,29 @@ pub struct ValveTrainSpec {
     pub oil: String,
 }
 
-/// The port table.
-pub const PORTS: PortTable = PortTable {
-    inputs: &[
-        PortDef::input("cam_angle", Quantity::Angle, "cam angle (camshaft `cam_angle`)"),
-        PortDef::input("cam_speed", Quantity::AngularVelocity, "camshaft angular velocity (camshaft `cam_speed`)"),
-        PortDef::optional(
-            "oil_temperature",
-            Quantity::Temperature,
-            f64::NAN,
-            "oil temperature at the contact; open = the operating point's oil temperature",
-        ),
-        PortDef::optional(
-            "cylinder_pressure",
-            Quantity::Pressure,
-            f64::NAN,
-            "cylinder pressure on the valve head (with valve_head_area); open = no gas force",
-        ),
-    ],
-    outputs: &[
-        PortDef::output(
-            "contact_force",
-            Quantity::Force,
-            "normal force of the cam on the follower (kinematic: negative where the follower would lift off)",
-        ),
-        PortDef::diagnostic("hertz_pressure", Quantity::Pressure, "maximum Hertz pressure of the cam-follower contact"),
-        PortDef::diagnostic(
-            "film_thickness",
-            Quantity::Length,
-            "Moes central film thickness of the cam-follower contact (NaN without load)",
-        ),
-        PortDef::output(
-            "friction_force",
-            Quantity::Force,
-            "magnitude of the tangential force at the cam contact (friction, or a roller's traction)",
-        ),
-        PortDef::output(
-            "cam_torque",
-            Quantity::Torque,
-            "torque the camshaft supplies to this train, in the direction of rotation (to the camshaft's cam_torque)",
-        ),
-        PortDef::friction_power("contact friction (or roller pin friction) + valve guide + tappet bore losses"),
-        PortDef::diagnostic(
-            "drag_torque",
-            Quantity::Torque,
-            "friction_power / cam_speed on the camshaft (part of cam_torque: do not connect to the crankshaft)",
-        ),
-        PortDef::output("valve_lift", Quantity::Length, "valve lift"),
-        PortDef::diagnostic(
-            "separation",
-            Quantity::Length,
-            "gap between cam and follower along the follower axis (penalty: valve float; 0 in contact)",
-        ),
-        PortDef::diagnostic("film_ratio", Quantity::Dimensionless, "film thickness over composite roughness"),
-        PortDef::diagnostic(
-            "sliding_velocity",
-            Quantity::Velocity,
-            "sliding velocity of the cam surface on the follower at the contact",
-        ),
-        PortDef::diagnostic(
-            "entrainment_velocity",
-            Quantity::Velocity,
-            "mean velocity of the two surfaces relative to the contact point",
-        ),
-        PortDef::output(
-            "cam_load",
-            Quantity::ForceVector,
-            "force the follower exerts on the cam (normal and tangential), engine frame: load for camshaft bearings",
-        ),
-    ],
-};
+crate::ports! {
+    inputs {
+        cam_angle: input(Quantity::Angle, "cam angle (camshaft `cam_angle`)"),
+        cam_speed: input(Quantity::AngularVelocity, "camshaft angular velocity (camshaft `cam_speed`)"),
+        oil_temperature: optional(Quantity::Temperature, f64::NAN, "oil temperature at the contact; open = the operating point's oil temperature"),
+        cylinder_pressure: optional(Quantity::Pressure, f64::NAN, "cylinder pressure on the valve head (with valve_head_area); open = no gas force"),
+    }
+    outputs {
+        contact_force: output(Quantity::Force, "normal force of the cam on the follower (kinematic: negative where the follower would lift off)"),
+        hertz_pressure: diagnostic(Quantity::Pressure, "maximum Hertz pressure of the cam-follower contact"),
+        film_thickness: diagnostic(Quantity::Length, "Moes central film thickness of the cam-follower contact (NaN without load)"),
+        friction_force: output(Quantity::Force, "magnitude of the tangential force at the cam contact (friction, or a roller's traction)"),
+        cam_torque: output(Quantity::Torque, "torque the camshaft supplies to this train, in the direction of rotation (to the camshaft's cam_torque)"),
+        friction_power: friction_power("contact friction (or roller pin friction) + valve guide + tappet bore losses"),
+        drag_torque: diagnostic(Quantity::Torque, "friction_power / cam_speed on the camshaft (part of cam_torque: do not connect to the crankshaft)"),
+        valve_lift: output(Quantity::Length, "valve lift"),
+        separation: diagnostic(Quantity::Length, "gap between cam and follower along the follower axis (penalty: valve float; 0 in contact)"),
+        film_ratio: diagnostic(Quantity::Dimensionless, "film thickness over composite roughness"),
+        sliding_velocity: diagnostic(Quantity::Velocity, "sliding velocity of the cam surface on the follower at the contact"),
+        entrainment_velocity: diagnostic(Quantity::Velocity, "mean velocity of the two surfaces relative to the contact point"),
+        cam_load: output(Quantity::ForceVector, "force the follower exerts on the cam (normal and tangential), engine frame: load for camshaft bearings"),
+    }
+}
 
 /// Catalogue entry.
 pub const TYPE: BlockType = BlockType {
@@ -515,6 +467,7 @@ pub const TYPE: BlockType = BlockType {
               valve_mass: 45 g\nfollower_mass: 40 g\n\
               spring_preload: 250 N\nspring_stiffness: 30 N/mm\n",
     schema,
+    roles: crate::block::Roles::PLAIN,
 };
 
 fn schema(g: &mut SchemaGenerator) -> Schema {
@@ -868,11 +821,11 @@ impl BlockSpec for ValveTrainSpec {
             }
         };
         let oil = ctx.oil("oil", &self.oil)?;
-        let mut interface = Interface::from_table(&PORTS, |_| 0).single_section();
+        let mut interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
         if penalty.is_some() {
             interface = interface.state("valve_lift", Quantity::Length).state("valve_velocity", Quantity::Velocity);
         }
-        let out = |name: &str| interface.output(name);
+        let out = |name: &str| interface.output_named(name);
         let outputs = OutputIndices {
             contact_force: out("contact_force"),
             hertz_pressure: out("hertz_pressure"),
@@ -907,10 +860,10 @@ impl BlockSpec for ValveTrainSpec {
             tappet_bore,
             penalty,
             regularisation,
-            in_cam_angle: interface.input("cam_angle"),
-            in_cam_speed: interface.input("cam_speed"),
-            in_oil_temperature: interface.input("oil_temperature"),
-            in_cylinder_pressure: interface.input("cylinder_pressure"),
+            in_cam_angle: interface.input_named("cam_angle"),
+            in_cam_speed: interface.input_named("cam_speed"),
+            in_oil_temperature: interface.input_named("oil_temperature"),
+            in_cylinder_pressure: interface.input_named("cylinder_pressure"),
             out: outputs,
             interface,
             warned_contact_loss: false,

@@ -17,119 +17,22 @@
 //! Values cross ports as SI `f64`; a vector quantity ([`Quantity::ForceVector`]) is two
 //! consecutive numbers `(x, y)` in the frame the port documents.
 
+use std::any::Any;
 use std::fmt;
 use std::sync::Arc;
 
 use serde::Serialize;
 
 use crate::physics::oil::Oil;
-use crate::units::Dimension;
 
-/// What a port carries. The quantity decides the SI unit and the width (1 or 2 numbers).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Quantity {
-    /// Angle, rad.
-    Angle,
-    /// Angular velocity, rad/s.
-    AngularVelocity,
-    /// Angular acceleration, rad/s2.
-    AngularAcceleration,
-    /// Length or displacement, m.
-    Length,
-    /// Linear velocity, m/s.
-    Velocity,
-    /// Linear acceleration, m/s2.
-    Acceleration,
-    /// Scalar force, N.
-    Force,
-    /// Planar force vector `(x, y)`, N.
-    ForceVector,
-    /// Torque, N.m.
-    Torque,
-    /// Power, W.
-    Power,
-    /// Pressure, Pa.
-    Pressure,
-    /// Absolute temperature, K.
-    Temperature,
-    /// Dynamic viscosity, Pa.s.
-    Viscosity,
-    /// Density, kg/m3.
-    Density,
-    /// Volume flow, m3/s.
-    VolumeFlow,
-    /// Volume, m3.
-    Volume,
-    /// Pure number (eccentricity ratio, regime code, iteration count).
-    Dimensionless,
-}
+mod catalogue;
+mod ports;
 
-impl Quantity {
-    /// Number of `f64` a value of this quantity occupies.
-    pub fn width(self) -> usize {
-        match self {
-            Quantity::ForceVector => 2,
-            _ => 1,
-        }
-    }
-
-    /// The physical dimension (for units in traces and messages).
-    pub fn dimension(self) -> Dimension {
-        match self {
-            Quantity::Angle => Dimension::Angle,
-            Quantity::AngularVelocity => Dimension::AngularVelocity,
-            Quantity::AngularAcceleration => Dimension::AngularAcceleration,
-            Quantity::Length => Dimension::Length,
-            Quantity::Velocity => Dimension::Velocity,
-            Quantity::Acceleration => Dimension::Acceleration,
-            Quantity::Force | Quantity::ForceVector => Dimension::Force,
-            Quantity::Torque => Dimension::Torque,
-            Quantity::Power => Dimension::Power,
-            Quantity::Pressure => Dimension::Pressure,
-            Quantity::Temperature => Dimension::Temperature,
-            Quantity::Viscosity => Dimension::Viscosity,
-            Quantity::Density => Dimension::Density,
-            Quantity::VolumeFlow => Dimension::VolumeFlow,
-            Quantity::Volume => Dimension::Volume,
-            Quantity::Dimensionless => Dimension::Dimensionless,
-        }
-    }
-
-    /// The SI unit string.
-    pub fn unit(self) -> &'static str {
-        self.dimension().si_unit()
-    }
-
-    /// snake_case name, as printed by `tribograph list`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Quantity::Angle => "angle",
-            Quantity::AngularVelocity => "angular_velocity",
-            Quantity::AngularAcceleration => "angular_acceleration",
-            Quantity::Length => "length",
-            Quantity::Velocity => "velocity",
-            Quantity::Acceleration => "acceleration",
-            Quantity::Force => "force",
-            Quantity::ForceVector => "force_vector",
-            Quantity::Torque => "torque",
-            Quantity::Power => "power",
-            Quantity::Pressure => "pressure",
-            Quantity::Temperature => "temperature",
-            Quantity::Viscosity => "viscosity",
-            Quantity::Density => "density",
-            Quantity::VolumeFlow => "volume_flow",
-            Quantity::Volume => "volume",
-            Quantity::Dimensionless => "dimensionless",
-        }
-    }
-}
-
-impl fmt::Display for Quantity {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} [{}]", self.name(), self.unit())
-    }
-}
+pub use catalogue::{BearingTraces, BlockType, ReportFeeds, Roles, Teardown};
+pub use ports::{
+    same_name, InputKind, InputPort, Interface, OutputPort, OutputRole, Port, PortDef, PortRef, PortTable, Quantity,
+    Section, StateDef,
+};
 
 /// The friction groups of an FMEP breakdown (001 ch 6.5.2: the strip test removes them in turn).
 #[derive(
@@ -164,264 +67,6 @@ impl FrictionGroup {
             FrictionGroup::Valvetrain => "valvetrain",
             FrictionGroup::Auxiliaries => "auxiliaries",
         }
-    }
-}
-
-/// How an input port is fed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum InputKind {
-    /// Exactly one connection is needed.
-    Required,
-    /// At most one connection; open, it reads the default value.
-    Optional,
-    /// Any number of connections (also none), summed in connection order. For collected
-    /// quantities such as friction torques on a crankshaft.
-    Summing,
-}
-
-/// What an output means to the simulator.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum OutputRole {
-    /// A signal for other blocks or the traces.
-    Signal,
-    /// Instantaneous friction power (W, >= 0). The simulator averages it over the cycle for the
-    /// FMEP breakdown. A block has one (`friction_power`, in the block's group), or one per
-    /// group it reports into (see [`PortDef::group_friction_power`]).
-    FrictionPower,
-    /// A diagnostic: minimum film thickness, eccentricity, regime, iterations.
-    Diagnostic,
-}
-
-/// Static declaration of one port. An `array` port is instantiated as `name[1]`..`name[n]`
-/// with `n` chosen by the built block (a crankshaft with seven main bearings has seven
-/// `main_load[j]` outputs).
-#[derive(Clone, Copy, Debug)]
-pub struct PortDef {
-    /// Port name without index.
-    pub name: &'static str,
-    /// What the port carries.
-    pub quantity: Quantity,
-    /// Whether the port is an array.
-    pub array: bool,
-    /// For inputs: how it is fed. Ignored for outputs.
-    pub kind: InputKind,
-    /// For outputs: what it means. Ignored for inputs.
-    pub role: OutputRole,
-    /// For optional inputs: the value read when open (SI; both components for vectors).
-    pub default: f64,
-    /// One line of documentation (frame, sign convention).
-    pub doc: &'static str,
-    /// For friction-power outputs of blocks that report into several groups (an empirical
-    /// whole-engine model): the group of this output. `None`: the block's group.
-    pub group: Option<FrictionGroup>,
-}
-
-impl PortDef {
-    /// A required scalar or vector input.
-    pub const fn input(name: &'static str, quantity: Quantity, doc: &'static str) -> Self {
-        PortDef {
-            name,
-            quantity,
-            array: false,
-            kind: InputKind::Required,
-            role: OutputRole::Signal,
-            default: 0.0,
-            doc,
-            group: None,
-        }
-    }
-    /// An optional input reading `default` when open.
-    pub const fn optional(name: &'static str, quantity: Quantity, default: f64, doc: &'static str) -> Self {
-        PortDef { kind: InputKind::Optional, default, ..Self::input(name, quantity, doc) }
-    }
-    /// A summing input.
-    pub const fn summing(name: &'static str, quantity: Quantity, doc: &'static str) -> Self {
-        PortDef { kind: InputKind::Summing, ..Self::input(name, quantity, doc) }
-    }
-    /// A signal output.
-    pub const fn output(name: &'static str, quantity: Quantity, doc: &'static str) -> Self {
-        Self::input(name, quantity, doc)
-    }
-    /// The friction-power output.
-    pub const fn friction_power(doc: &'static str) -> Self {
-        PortDef { role: OutputRole::FrictionPower, ..Self::input("friction_power", Quantity::Power, doc) }
-    }
-    /// A friction-power output of its own group, for blocks that report into several groups;
-    /// it appears in the breakdown as `block.name`.
-    pub const fn group_friction_power(name: &'static str, group: FrictionGroup, doc: &'static str) -> Self {
-        PortDef { role: OutputRole::FrictionPower, group: Some(group), ..Self::input(name, Quantity::Power, doc) }
-    }
-    /// A diagnostic output.
-    pub const fn diagnostic(name: &'static str, quantity: Quantity, doc: &'static str) -> Self {
-        PortDef { role: OutputRole::Diagnostic, ..Self::input(name, quantity, doc) }
-    }
-    /// Make this an array port.
-    pub const fn array(self) -> Self {
-        PortDef { array: true, ..self }
-    }
-}
-
-/// The static description of a block type's ports, for `tribograph list` and for building a
-/// block's [`Interface`].
-#[derive(Clone, Copy, Debug)]
-pub struct PortTable {
-    /// Input ports.
-    pub inputs: &'static [PortDef],
-    /// Output ports.
-    pub outputs: &'static [PortDef],
-}
-
-/// One instantiated port of a built block.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Port {
-    /// Full name, with the index for array ports (`main_load[3]`).
-    pub name: String,
-    /// What it carries.
-    pub quantity: Quantity,
-    /// Input kind (inputs only).
-    pub kind: InputKind,
-    /// Output role (outputs only).
-    pub role: OutputRole,
-    /// Default for open optional inputs.
-    pub default: f64,
-    /// Documentation.
-    pub doc: &'static str,
-    /// Group of a group-tagged friction output.
-    pub group: Option<FrictionGroup>,
-}
-
-/// A group of outputs computed together from a declared set of inputs (the direct
-/// feedthrough of those outputs). Sections of one block run in their declared order.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Section {
-    /// Name for messages (`kinematics`, `loads`).
-    pub name: &'static str,
-    /// Indices of the outputs this section writes.
-    pub outputs: Vec<usize>,
-    /// Indices of the inputs it reads.
-    pub reads: Vec<usize>,
-}
-
-/// A continuous state of a block.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StateDef {
-    /// Name (for traces and convergence messages).
-    pub name: String,
-    /// What it measures.
-    pub quantity: Quantity,
-    /// Whether the cycle-convergence test includes it. An auxiliary state that an implicit
-    /// update recomputes from the others each step (a film's rate of change) is left out: its
-    /// value at the cycle end follows the others and chatters at stiff reversals.
-    pub checked_for_convergence: bool,
-}
-
-/// The instantiated interface of a built block.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Interface {
-    /// Input ports, in index order.
-    pub inputs: Vec<Port>,
-    /// Output ports, in index order.
-    pub outputs: Vec<Port>,
-    /// Sections in execution order; together they write every output once.
-    pub sections: Vec<Section>,
-    /// Continuous states.
-    pub states: Vec<StateDef>,
-}
-
-impl Interface {
-    /// Instantiate a [`PortTable`]: array ports get `array_len(name)` members.
-    pub fn from_table(table: &PortTable, array_len: impl Fn(&str) -> usize) -> Self {
-        fn expand(defs: &[PortDef], array_len: &impl Fn(&str) -> usize) -> Vec<Port> {
-            let mut ports = Vec::new();
-            for def in defs {
-                let port = |name: String| Port {
-                    name,
-                    quantity: def.quantity,
-                    kind: def.kind,
-                    role: def.role,
-                    default: def.default,
-                    doc: def.doc,
-                    group: def.group,
-                };
-                if def.array {
-                    for i in 1..=array_len(def.name) {
-                        ports.push(port(format!("{}[{i}]", def.name)));
-                    }
-                } else {
-                    ports.push(port(def.name.to_string()));
-                }
-            }
-            ports
-        }
-        Interface {
-            inputs: expand(table.inputs, &array_len),
-            outputs: expand(table.outputs, &array_len),
-            sections: Vec::new(),
-            states: Vec::new(),
-        }
-    }
-
-    /// Index of the input named `name`. Panics if absent: for a block's own lookups at build.
-    pub fn input(&self, name: &str) -> usize {
-        self.inputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("block has no input `{name}`"))
-    }
-
-    /// Index of the output named `name`. Panics if absent: for a block's own lookups at build.
-    pub fn output(&self, name: &str) -> usize {
-        self.outputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("block has no output `{name}`"))
-    }
-
-    /// Add a section computing the outputs named `outputs` from the inputs named `reads`.
-    /// A name ending in `[]` stands for every member of an array port.
-    pub fn section(mut self, name: &'static str, outputs: &[&str], reads: &[&str]) -> Self {
-        fn indices(ports: &[Port], names: &[&str]) -> Vec<usize> {
-            let mut out = Vec::new();
-            for n in names {
-                if let Some(base) = n.strip_suffix("[]") {
-                    let prefix = format!("{base}[");
-                    out.extend(ports.iter().enumerate().filter(|(_, p)| p.name.starts_with(&prefix)).map(|(i, _)| i));
-                } else {
-                    match ports.iter().position(|p| p.name == *n) {
-                        Some(i) => out.push(i),
-                        None => panic!("section: no port `{n}`"),
-                    }
-                }
-            }
-            out
-        }
-        let section = Section { name, outputs: indices(&self.outputs, outputs), reads: indices(&self.inputs, reads) };
-        self.sections.push(section);
-        self
-    }
-
-    /// One section computing every output from every input.
-    pub fn single_section(self) -> Self {
-        let outputs: Vec<usize> = (0..self.outputs.len()).collect();
-        let reads: Vec<usize> = (0..self.inputs.len()).collect();
-        let mut me = self;
-        me.sections.push(Section { name: "main", outputs, reads });
-        me
-    }
-
-    /// Declare a continuous state.
-    pub fn state(mut self, name: &str, quantity: Quantity) -> Self {
-        self.states.push(StateDef { name: name.to_string(), quantity, checked_for_convergence: true });
-        self
-    }
-
-    /// Declare an auxiliary state, left out of the cycle-convergence test (see
-    /// [`StateDef::checked_for_convergence`]).
-    pub fn auxiliary_state(mut self, name: &str, quantity: Quantity) -> Self {
-        self.states.push(StateDef { name: name.to_string(), quantity, checked_for_convergence: false });
-        self
-    }
-
-    /// Indices of the friction-power outputs: one for most blocks, one per group for blocks
-    /// that report into several.
-    pub fn friction_outputs(&self) -> Vec<usize> {
-        self.outputs.iter().enumerate().filter(|(_, p)| p.role == OutputRole::FrictionPower).map(|(i, _)| i).collect()
     }
 }
 
@@ -801,9 +446,22 @@ pub trait Block: Send + Sync {
     }
 }
 
+/// Typed access to a spec behind `dyn BlockSpec` (a role function downcasts to its own spec type
+/// instead of reading fields back through YAML).
+pub trait AsAny {
+    /// The spec as `Any`, for `downcast_ref`.
+    fn as_any(&self) -> &dyn Any;
+}
+
+impl<T: Any> AsAny for T {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
+
 /// The YAML side of a block: a serde type registered with typetag under its `type:` tag.
 #[typetag::serde(tag = "type")]
-pub trait BlockSpec: fmt::Debug + Send + Sync {
+pub trait BlockSpec: AsAny + fmt::Debug + Send + Sync {
     /// Validate and build the runtime block.
     fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError>;
 
