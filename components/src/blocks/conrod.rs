@@ -24,10 +24,9 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::{Deserialize, Serialize};
 
-use crate::block::BlockType;
 use crate::block::{
-    require_non_negative, require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, Inputs, Interface,
-    Outputs, Quantity, StepContext,
+    require_non_negative, require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext, BuildError, Inputs,
+    Interface, OutputPort, Outputs, Quantity, StepContext,
 };
 use crate::physics::cylinder_pressure::bore_area;
 use crate::physics::kinematics::{mechanism_loads, SliderCrank, SliderCrankMotion, TwoMassRod};
@@ -97,35 +96,35 @@ impl ConrodSpec {
         }
         let crankcase_pressure = require_non_negative("crankcase_pressure", self.crankcase_pressure.si())?;
         let crank = SliderCrank::new(r, l, e).map_err(|m| BuildError::param("length", m))?;
-        let interface = Interface::from_table_named(&PORTS, |_| 0)
-            .section_named("kinematics", KINEMATICS_OUTPUTS, &["throw_angle", "crank_speed", "crank_acceleration"])
-            .section_named(
+        let interface = Interface::new(&PORTS)
+            .section("kinematics", KINEMATICS_OUTPUTS, &[IN.throw_angle, IN.crank_speed, IN.crank_acceleration])
+            .section(
                 "side_load",
-                &["gas_force", "side_thrust"],
-                &["throw_angle", "crank_speed", "crank_acceleration", "gas_pressure"],
+                &[OUT.gas_force, OUT.side_thrust],
+                &[IN.throw_angle, IN.crank_speed, IN.crank_acceleration, IN.gas_pressure],
             )
-            .section_named(
+            .section(
                 "loads",
-                &["small_end_load", "big_end_load", "throw_force", "crank_torque"],
-                &["throw_angle", "crank_speed", "crank_acceleration", "gas_pressure", "piston_friction"],
+                &[OUT.small_end_load, OUT.big_end_load, OUT.throw_force, OUT.crank_torque],
+                &[IN.throw_angle, IN.crank_speed, IN.crank_acceleration, IN.gas_pressure, IN.piston_friction],
             );
         let ports = ConrodPorts {
-            throw_angle: interface.input_named("throw_angle"),
-            crank_speed: interface.input_named("crank_speed"),
-            crank_acceleration: interface.input_named("crank_acceleration"),
-            gas_pressure: interface.input_named("gas_pressure"),
-            piston_friction: interface.input_named("piston_friction"),
-            piston_position: interface.output_named("piston_position"),
-            piston_velocity: interface.output_named("piston_velocity"),
-            piston_acceleration: interface.output_named("piston_acceleration"),
-            rod_angle: interface.output_named("rod_angle"),
-            rod_angular_velocity: interface.output_named("rod_angular_velocity"),
-            gas_force: interface.output_named("gas_force"),
-            side_thrust: interface.output_named("side_thrust"),
-            small_end_load: interface.output_named("small_end_load"),
-            big_end_load: interface.output_named("big_end_load"),
-            throw_force: interface.output_named("throw_force"),
-            crank_torque: interface.output_named("crank_torque"),
+            throw_angle: interface.input(IN.throw_angle),
+            crank_speed: interface.input(IN.crank_speed),
+            crank_acceleration: interface.input(IN.crank_acceleration),
+            gas_pressure: interface.input(IN.gas_pressure),
+            piston_friction: interface.input(IN.piston_friction),
+            piston_position: interface.output(OUT.piston_position),
+            piston_velocity: interface.output(OUT.piston_velocity),
+            piston_acceleration: interface.output(OUT.piston_acceleration),
+            rod_angle: interface.output(OUT.rod_angle),
+            rod_angular_velocity: interface.output(OUT.rod_angular_velocity),
+            gas_force: interface.output(OUT.gas_force),
+            side_thrust: interface.output(OUT.side_thrust),
+            small_end_load: interface.output(OUT.small_end_load),
+            big_end_load: interface.output(OUT.big_end_load),
+            throw_force: interface.output(OUT.throw_force),
+            crank_torque: interface.output(OUT.crank_torque),
         };
         Ok(Conrod {
             crank,
@@ -146,8 +145,8 @@ impl BlockSpec for ConrodSpec {
     }
 }
 
-const KINEMATICS_OUTPUTS: &[&str] =
-    &["piston_position", "piston_velocity", "piston_acceleration", "rod_angle", "rod_angular_velocity"];
+const KINEMATICS_OUTPUTS: &[OutputPort] =
+    &[OUT.piston_position, OUT.piston_velocity, OUT.piston_acceleration, OUT.rod_angle, OUT.rod_angular_velocity];
 
 /// Port indices, looked up once at build.
 #[derive(Clone, Copy, Debug)]
@@ -322,26 +321,16 @@ pub const TYPE: BlockType = BlockType {
 mod tests {
     use super::*;
     use crate::block::{EngineMode, OperatingPoint};
-    use crate::physics::oil::Oil;
+    use crate::test_support::TestBuild;
+
     use std::f64::consts::PI;
-    use std::sync::Arc;
 
     fn operating_point() -> OperatingPoint {
         OperatingPoint { speed: 125.0, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 }
     }
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).map_err(|e| BuildError::block(e.to_string()))?;
-        let no_oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let no_data = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "cyl1/rod",
-            operating_point: operating_point(),
-            strokes: 4,
-            oils: &no_oils,
-            read_data: &no_data,
-        };
-        spec.build(&ctx)
+        TestBuild::new(yaml).name("cyl1/rod").operating_point(operating_point()).try_build()
     }
 
     /// Flat buffers for a block's ports.
@@ -387,12 +376,12 @@ mod tests {
             Ok(())
         }
 
-        fn get(&self, iface: &Interface, name: &str) -> f64 {
-            self.out[self.out_offsets[iface.output_named(name)]]
+        fn get(&self, iface: &Interface, port: OutputPort) -> f64 {
+            self.out[self.out_offsets[iface.output(port)]]
         }
 
-        fn vector(&self, iface: &Interface, name: &str) -> [f64; 2] {
-            let o = self.out_offsets[iface.output_named(name)];
+        fn vector(&self, iface: &Interface, port: OutputPort) -> [f64; 2] {
+            let o = self.out_offsets[iface.output(port)];
             [self.out[o], self.out[o + 1]]
         }
     }
@@ -406,11 +395,11 @@ mod tests {
         let names: Vec<&str> = iface.sections.iter().map(|s| s.name).collect();
         assert_eq!(names, ["kinematics", "side_load", "loads"]);
         // side_thrust does not depend on piston_friction (no loop with a skirt).
-        let friction = iface.input_named("piston_friction");
+        let friction = iface.input(IN.piston_friction);
         assert!(!iface.sections[0].reads.contains(&friction));
         assert!(!iface.sections[1].reads.contains(&friction));
         assert!(iface.sections[2].reads.contains(&friction));
-        assert!(!iface.sections[0].reads.contains(&iface.input_named("gas_pressure")));
+        assert!(!iface.sections[0].reads.contains(&iface.input(IN.gas_pressure)));
         // Every output written exactly once.
         let mut written: Vec<usize> = iface.sections.iter().flat_map(|s| s.outputs.clone()).collect();
         written.sort();
@@ -439,24 +428,24 @@ mod tests {
                 let friction = 200.0 * (-th.sin()).signum();
                 h.step(&mut block, &inputs(th, w, p, friction)).unwrap();
                 let iface = block.interface();
-                let v = h.get(iface, "piston_velocity");
-                let a = h.get(iface, "piston_acceleration");
-                let gas = h.get(iface, "gas_force");
+                let v = h.get(iface, OUT.piston_velocity);
+                let a = h.get(iface, OUT.piston_acceleration);
+                let gas = h.get(iface, OUT.gas_force);
                 assert!((gas - (p - 101_325.0) * area).abs() <= 1e-9 * gas.abs());
-                let torque = h.get(iface, "crank_torque");
+                let torque = h.get(iface, OUT.crank_torque);
                 let transmitted = -gas + friction - m_recip * a;
                 let (lhs, rhs) = (torque * w, transmitted * v);
                 let scale = transmitted.abs() * v.abs();
                 assert!((lhs - rhs).abs() <= 1e-9 * scale.max(1e-9), "{offset} at {i}: {lhs} vs {rhs}");
                 // Piston free body in y: gas, friction, rod reaction, inertia.
-                let se = h.vector(iface, "small_end_load");
+                let se = h.vector(iface, OUT.small_end_load);
                 assert!((-gas + friction - se[1] - m_p * a).abs() <= 1e-9 * gas.abs().max(1.0));
                 // In x: liner normal force = side thrust + friction's share; rod reaction.
-                let beta = -h.get(iface, "rod_angle");
-                let normal = h.get(iface, "side_thrust") + friction * beta.tan();
+                let beta = -h.get(iface, OUT.rod_angle);
+                let normal = h.get(iface, OUT.side_thrust) + friction * beta.tan();
                 assert!((normal - se[0]).abs() <= 1e-9 * se[0].abs().max(1.0), "{offset} at {i}");
                 // Throw force is the reaction of the big-end load.
-                let (be, tf) = (h.vector(iface, "big_end_load"), h.vector(iface, "throw_force"));
+                let (be, tf) = (h.vector(iface, OUT.big_end_load), h.vector(iface, OUT.throw_force));
                 assert_eq!([-be[0], -be[1]], tf);
             }
         }
@@ -475,21 +464,21 @@ mod tests {
         let m_recip = 3.557 + m_rod_recip;
         let m_rot = 5.730 - m_rod_recip;
         let expected = m_recip * r * w * w * (1.0 + r / l) + m_rot * r * w * w;
-        let be = h.vector(iface, "big_end_load");
+        let be = h.vector(iface, OUT.big_end_load);
         assert!(be[0].abs() < 1e-9);
         assert!((-be[1] - expected).abs() < 1e-9 * expected, "{be:?} vs {expected}");
         // About 13.5 kN at 1200 rpm for the MD13 rod (8.4 kN reciprocating, 5.1 kN rotating).
         assert!(expected > 13.0e3 && expected < 14.0e3, "{expected}");
         // Small end carries the piston group's inertia only.
-        let se = h.vector(iface, "small_end_load");
+        let se = h.vector(iface, OUT.small_end_load);
         assert!((se[1] - 3.557 * r * w * w * (1.0 + r / l)).abs() < 1e-9 * se[1].abs());
-        assert!(h.get(iface, "crank_torque").abs() < 1e-9);
-        assert_eq!(h.get(iface, "piston_position"), 0.0);
+        assert!(h.get(iface, OUT.crank_torque).abs() < 1e-9);
+        assert_eq!(h.get(iface, OUT.piston_position), 0.0);
         // Rod turns against the crank at TDC: d(-beta)/dt = -lambda w.
-        assert!((h.get(iface, "rod_angular_velocity") + r / l * w).abs() < 1e-12 * w);
+        assert!((h.get(iface, OUT.rod_angular_velocity) + r / l * w).abs() < 1e-12 * w);
         // The open gas_pressure input reads NaN: the crankcase pressure.
         h.step(&mut block, &inputs(0.0, w, f64::NAN, 0.0)).unwrap();
-        assert_eq!(h.get(block.interface(), "gas_force"), 0.0);
+        assert_eq!(h.get(block.interface(), OUT.gas_force), 0.0);
     }
 
     #[test]
@@ -500,10 +489,10 @@ mod tests {
         let mut h = Harness::new(block.interface());
         h.step(&mut block, &inputs(0.3, 150.0, 80e5, 0.0)).unwrap();
         let iface = block.interface();
-        assert!(h.get(iface, "side_thrust") < 0.0);
-        assert!(h.get(iface, "crank_torque") > 0.0, "expansion drives the crank");
-        assert!(h.get(iface, "rod_angle") < 0.0);
-        assert!(h.get(iface, "piston_velocity") < 0.0);
+        assert!(h.get(iface, OUT.side_thrust) < 0.0);
+        assert!(h.get(iface, OUT.crank_torque) > 0.0, "expansion drives the crank");
+        assert!(h.get(iface, OUT.rod_angle) < 0.0);
+        assert!(h.get(iface, OUT.piston_velocity) < 0.0);
     }
 
     fn error(yaml: &str) -> BuildError {

@@ -417,14 +417,13 @@ impl BlockSpec for CrankshaftSpec {
             })
             .collect();
 
-        let interface = Interface::from_table_named(&PORTS, |name| match name {
-            "throw_force" | "throw_angle" => n,
-            "main_load" => mains,
-            _ => 0,
-        })
-        .section_named("kinematics", &["angle", "speed", "throw_angle[]"], &[])
-        .section_named("loads", &["main_load[]", "mechanism_torque"], &["throw_force[]"])
-        .section_named("torque", &["drive_torque"], &["throw_force[]", "drag_torque"]);
+        let interface = Interface::with_arrays(
+            &PORTS,
+            &[(IN.throw_force.into(), n), (OUT.throw_angle.into(), n), (OUT.main_load.into(), mains)],
+        )
+        .section("kinematics", &[OUT.angle, OUT.speed, OUT.throw_angle], &[])
+        .section("loads", &[OUT.main_load, OUT.mechanism_torque], &[IN.throw_force])
+        .section("torque", &[OUT.drive_torque], &[IN.throw_force, IN.drag_torque]);
         let block = Crankshaft {
             speed_source: SpeedSource::Prescribed,
             crank_radius,
@@ -432,14 +431,14 @@ impl BlockSpec for CrankshaftSpec {
             axis_angle,
             offsets,
             throws,
-            in_throw_force: (1..=n).map(|k| interface.input_named(&format!("throw_force[{k}]"))).collect(),
-            in_drag_torque: interface.input_named("drag_torque"),
-            out_angle: interface.output_named("angle"),
-            out_speed: interface.output_named("speed"),
-            out_throw_angle: (1..=n).map(|k| interface.output_named(&format!("throw_angle[{k}]"))).collect(),
-            out_main_load: (1..=mains).map(|j| interface.output_named(&format!("main_load[{j}]"))).collect(),
-            out_mechanism_torque: interface.output_named("mechanism_torque"),
-            out_drive_torque: interface.output_named("drive_torque"),
+            in_throw_force: interface.input_members(IN.throw_force).collect(),
+            in_drag_torque: interface.input(IN.drag_torque),
+            out_angle: interface.output(OUT.angle),
+            out_speed: interface.output(OUT.speed),
+            out_throw_angle: interface.output_members(OUT.throw_angle).collect(),
+            out_main_load: interface.output_members(OUT.main_load).collect(),
+            out_mechanism_torque: interface.output(OUT.mechanism_torque),
+            out_drive_torque: interface.output(OUT.drive_torque),
             main_scratch: vec![[0.0; 2]; mains],
             interface,
         };
@@ -741,8 +740,7 @@ impl Block for Crankshaft {
 mod tests {
     use super::*;
     use crate::block::{EngineMode, OperatingPoint};
-    use crate::physics::oil::Oil;
-    use std::sync::Arc;
+    use crate::test_support::TestBuild;
 
     const SPEED: f64 = 150.0;
 
@@ -765,24 +763,11 @@ mod tests {
     }
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-        let oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "crank",
-            operating_point: ctx_at(0.0).operating_point,
-            strokes: 4,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx)
+        TestBuild::new(yaml).name("crank").operating_point(ctx_at(0.0).operating_point).try_build()
     }
 
     fn build_err(yaml: &str) -> BuildError {
-        match build(yaml) {
-            Ok(_) => panic!("spec should not build:\n{yaml}"),
-            Err(e) => e,
-        }
+        TestBuild::new(yaml).name("crank").operating_point(ctx_at(0.0).operating_point).error()
     }
 
     /// Run every section with the given throw forces (per cylinder) and drag torque; returns the

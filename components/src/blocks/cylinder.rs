@@ -273,12 +273,12 @@ impl CylinderSpec {
             return Err(BuildError::param("trace", "model `trace` needs a pressure trace")
                 .valid("the path of a CSV of crank angle (deg) and pressure, or model `auto` / `motored`"));
         }
-        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
+        let interface = Interface::new(&PORTS).single_section();
         let ports = CylinderPorts {
-            throw_angle: interface.input_named("throw_angle"),
-            piston_position: interface.input_named("piston_position"),
-            pressure: interface.output_named("pressure"),
-            volume: interface.output_named("volume"),
+            throw_angle: interface.input(IN.throw_angle),
+            piston_position: interface.input(IN.piston_position),
+            pressure: interface.output(OUT.pressure),
+            volume: interface.output(OUT.volume),
         };
         Ok(Cylinder {
             area,
@@ -460,8 +460,7 @@ pub const TYPE: BlockType = BlockType {
 mod tests {
     use super::*;
     use crate::block::OperatingPoint;
-    use crate::physics::oil::Oil;
-    use std::sync::Arc;
+    use crate::test_support::TestBuild;
 
     const TRACE: &str = "\
 # synthetic fired trace, bar
@@ -493,15 +492,8 @@ angle,pressure
         strokes: u32,
         operating_point: OperatingPoint,
     ) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).map_err(|e| BuildError::block(e.to_string()))?;
-        let no_oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let files: Vec<(String, String)> = files.iter().map(|(a, b)| (a.to_string(), b.to_string())).collect();
-        let data = move |path: &str| -> Result<String, String> {
-            files.iter().find(|(p, _)| p == path).map(|(_, t)| t.clone()).ok_or_else(|| format!("no file `{path}`"))
-        };
-        let ctx =
-            BuildContext { block_name: "cyl1/cylinder", operating_point, strokes, oils: &no_oils, read_data: &data };
-        spec.build(&ctx)
+        let build = TestBuild::new(yaml).name("cyl1/cylinder").strokes(strokes).operating_point(operating_point);
+        files.iter().fold(build, |b, (path, text)| b.file(path, text)).try_build()
     }
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {

@@ -561,33 +561,33 @@ impl EmpiricalEngineSpec {
                 self.schwarzmeier_reulein.as_ref().ok_or_else(|| self.missing())?.build(stroke)?
             }
         };
-        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
+        let interface = Interface::new(&PORTS).single_section();
         let group_output = |g: FrictionGroup| match g {
-            FrictionGroup::Crankshaft => interface.output_named("crankshaft"),
-            FrictionGroup::PowerCylinder => interface.output_named("power_cylinder"),
-            FrictionGroup::Valvetrain => interface.output_named("valvetrain"),
-            FrictionGroup::Auxiliaries => interface.output_named("auxiliaries"),
+            FrictionGroup::Crankshaft => interface.output(OUT.crankshaft),
+            FrictionGroup::PowerCylinder => interface.output(OUT.power_cylinder),
+            FrictionGroup::Valvetrain => interface.output(OUT.valvetrain),
+            FrictionGroup::Auxiliaries => interface.output(OUT.auxiliaries),
         };
         let ports = Ports {
-            crank_speed: interface.input_named("crank_speed"),
-            oil_temperature: interface.input_named("oil_temperature"),
-            peak_pressure: interface.input_named("peak_pressure"),
-            intake_pressure: interface.input_named("intake_pressure"),
-            mean_effective_pressure: interface.input_named("mean_effective_pressure"),
-            liner_temperature: interface.input_named("liner_temperature"),
+            crank_speed: interface.input(IN.crank_speed),
+            oil_temperature: interface.input(IN.oil_temperature),
+            peak_pressure: interface.input(IN.peak_pressure),
+            intake_pressure: interface.input(IN.intake_pressure),
+            mean_effective_pressure: interface.input(IN.mean_effective_pressure),
+            liner_temperature: interface.input(IN.liner_temperature),
             group_power: FrictionGroup::ALL.map(group_output),
-            drag_torque: interface.output_named("drag_torque"),
+            drag_torque: interface.output(OUT.drag_torque),
             fmep_group: [
-                interface.output_named("fmep_crankshaft"),
-                interface.output_named("fmep_reciprocating"),
-                interface.output_named("fmep_valvetrain"),
-                interface.output_named("fmep_auxiliaries"),
+                interface.output(OUT.fmep_crankshaft),
+                interface.output(OUT.fmep_reciprocating),
+                interface.output(OUT.fmep_valvetrain),
+                interface.output(OUT.fmep_auxiliaries),
             ],
-            fmep_gas_loading: interface.output_named("fmep_gas_loading"),
-            fmep_total: interface.output_named("fmep_total"),
-            pumping_mep: interface.output_named("pumping_mep"),
-            viscosity_scaling: interface.output_named("viscosity_scaling"),
-            mean_piston_speed: interface.output_named("mean_piston_speed"),
+            fmep_gas_loading: interface.output(OUT.fmep_gas_loading),
+            fmep_total: interface.output(OUT.fmep_total),
+            pumping_mep: interface.output(OUT.pumping_mep),
+            viscosity_scaling: interface.output(OUT.viscosity_scaling),
+            mean_piston_speed: interface.output(OUT.mean_piston_speed),
         };
         Ok(EmpiricalEngine {
             interface,
@@ -864,6 +864,7 @@ mod tests {
     use super::*;
     use crate::block::{EngineMode, OperatingPoint};
     use crate::physics::oil::{grade, LinearDensity, Vogel};
+    use crate::test_support::TestBuild;
 
     const DEG_C: f64 = 273.15;
 
@@ -890,13 +891,7 @@ mod tests {
     }
 
     fn build_full(yaml: &str, oil: Oil, strokes: u32) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).map_err(|e| BuildError::block(e.to_string()))?;
-        let oil = Arc::new(oil);
-        let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| oil.clone()) };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx =
-            BuildContext { block_name: "friction", operating_point: op(), strokes, oils: &oils, read_data: &read };
-        spec.build(&ctx)
+        TestBuild::new(yaml).name("friction").operating_point(op()).strokes(strokes).oil("oil", oil).try_build()
     }
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
@@ -904,10 +899,7 @@ mod tests {
     }
 
     fn build_err(yaml: &str) -> BuildError {
-        match build(yaml) {
-            Ok(_) => panic!("spec should not build:\n{yaml}"),
-            Err(e) => e,
-        }
+        TestBuild::new(yaml).name("friction").operating_point(op()).oil("oil", reference_oil()).error()
     }
 
     /// Inputs in port order; NaN = open.

@@ -204,12 +204,12 @@ impl OilSpec {
 impl BlockSpec for OilSpec {
     fn build(&self, _ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
         let oil = self.make_oil()?;
-        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
+        let interface = Interface::new(&PORTS).single_section();
         let ports = OilPorts {
-            temperature_in: interface.input_named("temperature"),
-            temperature: interface.output_named("temperature"),
-            viscosity: interface.output_named("viscosity"),
-            density: interface.output_named("density"),
+            temperature_in: interface.input(IN.temperature),
+            temperature: interface.output(OUT.temperature),
+            viscosity: interface.output(OUT.viscosity),
+            density: interface.output(OUT.density),
         };
         Ok(Box::new(OilBlock { oil, interface, ports }))
     }
@@ -304,24 +304,14 @@ mod tests {
     use super::*;
     use crate::block::{EngineMode, OperatingPoint};
     use crate::physics::oil::grade;
-    use std::sync::Arc;
+    use crate::test_support::TestBuild;
 
     fn operating_point() -> OperatingPoint {
         OperatingPoint { speed: 125.0, oil_temperature: 363.15, mode: EngineMode::Motored, load: 1.0 }
     }
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).map_err(|e| BuildError::block(e.to_string()))?;
-        let no_oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let no_data = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "oil",
-            operating_point: operating_point(),
-            strokes: 4,
-            oils: &no_oils,
-            read_data: &no_data,
-        };
-        spec.build(&ctx)
+        TestBuild::new(yaml).name("oil").operating_point(operating_point()).try_build()
     }
 
     fn spec_oil(yaml: &str) -> Result<Oil, BuildError> {

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use crate::block::BlockType;
 use crate::block::{
     require_non_negative, require_positive, require_range, Block, BlockError, BlockSpec, BuildContext, BuildError,
-    Inputs, Interface, OutputPhase, Outputs, Quantity, StepContext,
+    Inputs, Interface, OutputPhase, OutputPort, Outputs, Quantity, StepContext,
 };
 use crate::physics::engine_thermal::EngineThermal;
 use crate::units::{HeatCapacity, Power, Ratio, Temperature, ThermalConductance};
@@ -146,32 +146,32 @@ impl BlockSpec for OilThermalSpec {
         let model = self.model()?;
         let (oil_temperature, structure_temperature) =
             self.initial_temperatures(ctx.operating_point.oil_temperature)?;
-        let interface = Interface::from_table_named(&PORTS, |_| 0)
-            .section_named("temperature", &["oil_temperature", "structure_temperature"], &[])
-            .section_named(
+        let interface = Interface::new(&PORTS)
+            .section("temperature", &[OUT.oil_temperature, OUT.structure_temperature], &[])
+            .section(
                 "heat_balance",
                 &[
-                    "friction_heat",
-                    "oil_heat_flow",
-                    "structure_heat_flow",
-                    "coolant_heat_flow",
-                    "oil_temperature_rate",
-                    "structure_temperature_rate",
+                    OUT.friction_heat,
+                    OUT.oil_heat_flow,
+                    OUT.structure_heat_flow,
+                    OUT.coolant_heat_flow,
+                    OUT.oil_temperature_rate,
+                    OUT.structure_temperature_rate,
                 ],
-                &["friction_power"],
+                &[IN.friction_power],
             );
-        let o = |n: &str| interface.output_named(n);
+        let o = |p: OutputPort| interface.output(p);
         let ports = [
-            o("oil_temperature"),
-            o("structure_temperature"),
-            o("friction_heat"),
-            o("oil_heat_flow"),
-            o("structure_heat_flow"),
-            o("coolant_heat_flow"),
-            o("oil_temperature_rate"),
-            o("structure_temperature_rate"),
+            o(OUT.oil_temperature),
+            o(OUT.structure_temperature),
+            o(OUT.friction_heat),
+            o(OUT.oil_heat_flow),
+            o(OUT.structure_heat_flow),
+            o(OUT.coolant_heat_flow),
+            o(OUT.oil_temperature_rate),
+            o(OUT.structure_temperature_rate),
         ];
-        let friction_power = interface.input_named("friction_power");
+        let friction_power = interface.input(IN.friction_power);
         Ok(Box::new(OilThermal { model, oil_temperature, structure_temperature, interface, ports, friction_power }))
     }
 }
@@ -270,26 +270,11 @@ pub const TYPE: BlockType = BlockType {
 mod tests {
     use super::*;
     use crate::block::{EngineMode, OperatingPoint};
-    use crate::physics::oil::Oil;
-    use std::sync::Arc;
+    use crate::test_support::TestBuild;
 
     fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).map_err(|e| BuildError::block(e.to_string()))?;
-        let oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "thermal",
-            operating_point: OperatingPoint {
-                speed: 130.0,
-                oil_temperature: 300.0,
-                mode: EngineMode::Motored,
-                load: 1.0,
-            },
-            strokes: 4,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx)
+        let op = OperatingPoint { speed: 130.0, oil_temperature: 300.0, mode: EngineMode::Motored, load: 1.0 };
+        TestBuild::new(yaml).name("thermal").operating_point(op).try_build()
     }
 
     fn step(block: &mut dyn Block, section: usize, power: f64) -> Vec<f64> {
