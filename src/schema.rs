@@ -4,7 +4,8 @@
 use schemars::generate::SchemaSettings;
 use schemars::{json_schema, Schema, SchemaGenerator};
 use serde_json::{json, Map, Value};
-use tribograph_components::registry::{self, BlockType};
+use tribograph_components::block::{BlockType, FrictionGroup};
+use tribograph_components::registry;
 
 use crate::model::sections::{EngineSpec, OperatingPointSpec, SimulationSpec};
 
@@ -30,7 +31,7 @@ fn block_schema(bt: &BlockType, g: &mut SchemaGenerator) -> Value {
         "count".into(),
         json!({ "type": "integer", "minimum": 1, "description": "make `count` copies named <name>1..<name>N" }),
     );
-    ordered.insert("group".into(), json!({ "enum": ["crankshaft", "power_cylinder", "valvetrain", "auxiliaries"], "description": "friction group of the breakdown" }));
+    ordered.insert("group".into(), json!({ "enum": FrictionGroup::ALL.map(FrictionGroup::name), "description": "friction group of the breakdown" }));
     *props = Value::Object(ordered);
     let req = obj.entry("required").or_insert_with(|| json!([]));
     if let Some(r) = req.as_array_mut() {

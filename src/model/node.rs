@@ -179,6 +179,35 @@ impl Node {
         Ok(raw.into_node(origin))
     }
 
+    /// A tree made from a YAML value (a spec serialized by the program, such as a strip test's
+    /// master weight), every node with `origin`.
+    pub fn from_yaml(value: &serde_yaml::Value, origin: &Origin) -> Node {
+        use serde_yaml::Value;
+        let kind = match value {
+            Value::Null => NodeKind::Null,
+            Value::Bool(b) => NodeKind::Bool(*b),
+            Value::Number(n) => match n.as_i64() {
+                Some(i) => NodeKind::Int(i),
+                None => NodeKind::Float(n.as_f64().unwrap_or(f64::NAN)),
+            },
+            Value::String(s) => NodeKind::Str(s.clone()),
+            Value::Sequence(items) => NodeKind::Seq(items.iter().map(|v| Node::from_yaml(v, origin)).collect()),
+            Value::Mapping(m) => NodeKind::Map(
+                m.iter()
+                    .map(|(k, v)| {
+                        let key = match k {
+                            Value::String(s) => s.clone(),
+                            other => serde_yaml::to_string(other).unwrap_or_default().trim_end().to_string(),
+                        };
+                        (key, Node::from_yaml(v, origin))
+                    })
+                    .collect(),
+            ),
+            Value::Tagged(t) => return Node::from_yaml(&t.value, origin),
+        };
+        Node { kind, origin: origin.clone() }
+    }
+
     /// The entries if this is a mapping.
     pub fn as_map(&self) -> Option<&Vec<(String, Node)>> {
         match &self.kind {

@@ -8,6 +8,8 @@
 use std::fmt::Write as _;
 
 use indexmap::IndexMap;
+use tribograph_components::block::{OutputPort, PortTable, ReportFeeds};
+use tribograph_components::registry;
 
 use super::plots::{self, Series, Stroke};
 use crate::study::strip::{StripResult, StripSeries};
@@ -500,13 +502,51 @@ fn friction_power_section(r: &RunResult) -> String {
     out
 }
 
-fn journal_bearings(r: &RunResult) -> Vec<String> {
+/// The report roles of a block's type (none for a type the catalogue does not know).
+fn feeds_of(r: &RunResult, block: &str) -> Option<(PortTable, ReportFeeds)> {
+    let tag = r.summary.block_types.get(block)?;
+    registry::block_type(tag).map(|t| (t.ports, t.roles.report))
+}
+
+/// The journal bearings (blocks whose type feeds the bearing section) with the trace names of
+/// their orbit, film and pressure outputs.
+fn journal_bearings(r: &RunResult) -> Vec<(String, BearingColumns)> {
     r.summary
         .block_types
-        .iter()
-        .filter(|(b, ty)| ty.as_str() == "journal_bearing" && !is_slave(r, b))
-        .map(|(b, _)| b.clone())
+        .keys()
+        .filter(|b| !is_slave(r, b))
+        .filter_map(|b| {
+            let (ports, feeds) = feeds_of(r, b)?;
+            let traces = feeds.journal_bearing?;
+            let column = |p: OutputPort| format!("{b}.{}", ports.output(p).name);
+            Some((
+                b.clone(),
+                BearingColumns {
+                    eccentricity_x: column(traces.eccentricity_x),
+                    eccentricity_y: column(traces.eccentricity_y),
+                    eccentricity: column(traces.eccentricity),
+                    min_film_thickness: column(traces.min_film_thickness),
+                    peak_pressure: column(traces.peak_pressure),
+                },
+            ))
+        })
         .collect()
+}
+
+/// Trace names of one bearing's report outputs.
+struct BearingColumns {
+    eccentricity_x: String,
+    eccentricity_y: String,
+    eccentricity: String,
+    min_film_thickness: String,
+    peak_pressure: String,
+}
+
+/// A trace the run must have: a block type's role names it, so a missing column is a bug in the
+/// catalogue, reported as an empty (NaN) trace with the column named in the report rather than
+/// a silently empty section.
+fn role_trace(r: &RunResult, column: &str) -> Vec<f64> {
+    r.trace(column).unwrap_or_else(|| vec![f64::NAN; r.crank_angle_deg.len()])
 }
 
 fn finite(v: &[f64]) -> bool {
@@ -537,12 +577,11 @@ fn bearing_section(r: &RunResult) -> String {
     let mut rows = Vec::new();
     let mut orbits = String::new();
     let mut films: Vec<Series> = Vec::new();
-    for (c, b) in bearings.iter().enumerate() {
-        let get = |port: &str| r.trace(&format!("{b}.{port}")).unwrap_or_default();
-        let (ex, ey) = (get("eccentricity_x"), get("eccentricity_y"));
-        let eps = get("eccentricity");
-        let h = get("min_film_thickness");
-        let p = get("peak_pressure");
+    for (c, (b, columns)) in bearings.iter().enumerate() {
+        let (ex, ey) = (role_trace(r, &columns.eccentricity_x), role_trace(r, &columns.eccentricity_y));
+        let eps = role_trace(r, &columns.eccentricity);
+        let h = role_trace(r, &columns.min_film_thickness);
+        let p = role_trace(r, &columns.peak_pressure);
         let (hmin, hmin_at) = min_at(r, &h);
         let power = r.summary.friction_power_w.blocks.get(b).copied().unwrap_or(f64::NAN);
         rows.push(vec![
@@ -601,23 +640,17 @@ fn bearing_section(r: &RunResult) -> String {
     out
 }
 
-/// Film thickness columns of the ring packs and skirts: length outputs named `*min_film*` or
-/// `*film_thickness*` (not the oil left on the liner).
+/// Film thickness columns of the ring packs and skirts: the outputs their types' report roles
+/// list as films (array ports: every member), in trace order.
 fn film_columns(r: &RunResult) -> Vec<String> {
-    let blocks: Vec<&String> = r
-        .summary
-        .block_types
-        .iter()
-        .filter(|(b, ty)| matches!(ty.as_str(), "ring_pack" | "piston_skirt") && !is_slave(r, b))
-        .map(|(b, _)| b)
-        .collect();
     r.columns
         .iter()
         .filter(|c| {
             let (block, port) = c.name.split_once('.').unwrap_or((&c.name, ""));
-            blocks.iter().any(|b| b.as_str() == block)
-                && c.quantity == "length"
-                && (port.contains("min_film") || port.contains("film_thickness"))
+            let base = port.split_once('[').map_or(port, |(base, _)| base);
+            !is_slave(r, block)
+                && feeds_of(r, block)
+                    .is_some_and(|(ports, feeds)| feeds.films.iter().any(|&f| ports.output(f).name == base))
         })
         .map(|c| c.name.clone())
         .collect()
@@ -687,7 +720,13 @@ fn health_section(r: &RunResult) -> String {
     let iteration_rows: Vec<Vec<Cell>> = r
         .columns
         .iter()
-        .filter(|c| c.name.ends_with(".solver_iterations") && !is_slave(r, block_of(&c.name)))
+        .filter(|c| {
+            let (block, port) = c.name.split_once('.').unwrap_or((&c.name, ""));
+            !is_slave(r, block)
+                && feeds_of(r, block)
+                    .and_then(|(ports, feeds)| feeds.solver_iterations.map(|p| ports.output(p).name == port))
+                    .unwrap_or(false)
+        })
         .filter_map(|c| {
             let v = r.trace(&c.name)?;
             let finite_values: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();

@@ -14,7 +14,8 @@ pub mod warmup;
 use indexmap::IndexMap;
 use rayon::prelude::*;
 use serde::Serialize;
-use tribograph_components::block::{FrictionGroup, OperatingPoint, OutputRole};
+use tribograph_components::block::{FrictionGroup, OperatingPoint};
+use tribograph_components::registry;
 
 use crate::graph;
 use crate::model::node::{Node, NodeKind, Origin};
@@ -208,14 +209,18 @@ pub fn oil_swap(model: &Model, name: &str) -> Result<Option<ModelEdit>, ModelErr
     if name == "model" {
         return Ok(None);
     }
-    let Some(oil_block) = model.blocks.iter().find(|b| b.tag == "oil").map(|b| b.name.clone()) else {
-        return Err(ModelError::new(format!("--oil {name}: the model has no `oil` block to replace")));
+    let oil_types = || registry::block_types().iter().filter(|t| t.roles.defines_oil);
+    let defines_oil = |tag: &str| oil_types().any(|t| t.tag == tag);
+    let Some(oil_block) = model.blocks.iter().find(|b| defines_oil(&b.tag)) else {
+        let kinds: Vec<String> = oil_types().map(|t| format!("`{}`", t.tag)).collect();
+        return Err(ModelError::new(format!("--oil {name}: the model has no {} block to replace", kinds.join(" or "))));
     };
+    let (oil_block, oil_tag) = (oil_block.name.clone(), oil_block.tag.clone());
     let o = Origin::CommandLine(format!("--oil {name}"));
     let text = |s: String| Node { kind: NodeKind::Str(s), origin: o.clone() };
     let entry = Node {
         kind: NodeKind::Map(vec![
-            ("type".into(), text("oil".into())),
+            ("type".into(), text(oil_tag)),
             ("from".into(), text(format!("lib:oils/{name}.yaml"))),
         ]),
         origin: o.clone(),
@@ -248,12 +253,10 @@ pub fn run(model: &Model, op: OperatingPoint) -> Result<RunResult, RunError> {
             estimate: f.estimate,
         })
         .collect();
-    let drive = compiled.names.iter().enumerate().find_map(|(bi, _)| {
-        let iface = compiled.blocks[bi].interface();
-        (compiled.tags[bi] == "crankshaft")
-            .then(|| iface.outputs.iter().position(|p| p.name == "drive_torque" && p.role == OutputRole::Signal))
-            .flatten()
-            .map(|o| compiled.wiring[bi].output_offsets[o])
+    // The dynamometer torque: the output its block type's catalogue entry declares.
+    let drive = compiled.tags.iter().enumerate().find_map(|(bi, tag)| {
+        let port = registry::block_type(tag)?.roles.dynamometer_torque?;
+        Some(compiled.wiring[bi].output_offsets[compiled.blocks[bi].interface().output(port)])
     });
     let names = compiled.names.clone();
     let tags = compiled.tags.clone();

@@ -11,8 +11,7 @@
 use indexmap::IndexMap;
 use rayon::prelude::*;
 use serde::Serialize;
-use tribograph_components::block::FrictionGroup;
-use tribograph_components::blocks::conrod::ConrodSpec;
+use tribograph_components::block::{FrictionGroup, Teardown};
 use tribograph_components::registry;
 use tribograph_components::units::{parse_quantity, Dimension};
 
@@ -276,14 +275,17 @@ fn remove_all(names: impl IntoIterator<Item = String>, what: &str) -> Vec<(Strin
 }
 
 /// The default teardown (001 ch 6.5.2, 7.1): accessories and pumps off; valvetrain and head off
-/// (open cylinders); pistons and rods out, bobweights of the rods' rotating masses on the pins;
-/// bobweights off. A step with nothing to remove in this model is left out.
+/// (open cylinders); pistons and rods out, master weights of the rods' rotating masses on the
+/// pins; master weights off. A step with nothing to remove in this model is left out. What each
+/// block type does in the teardown is its catalogue entry's [`Teardown`] role.
 fn default_sequence(model: &Model) -> Vec<StripStep> {
     let mut steps = Vec::new();
-    let names_where = |f: &dyn Fn(&ModelBlock) -> bool| -> Vec<String> {
-        model.blocks.iter().filter(|b| f(b)).map(|b| b.name.clone()).collect()
+    let names_where = |f: &dyn Fn(&ModelBlock, &Teardown) -> bool| -> Vec<String> {
+        model.blocks.iter().filter(|b| f(b, &teardown_of(b))).map(|b| b.name.clone()).collect()
     };
-    let aux = names_where(&|b| group_of(b) == Some(FrictionGroup::Auxiliaries) && b.tag != "empirical_engine");
+    let by_group =
+        |b: &ModelBlock, t: &Teardown, g: FrictionGroup| matches!(t, Teardown::ByGroup) && group_of(b) == Some(g);
+    let aux = names_where(&|b, t| by_group(b, t, FrictionGroup::Auxiliaries));
     if !aux.is_empty() {
         steps.push(StripStep {
             name: "no_auxiliaries".into(),
@@ -295,14 +297,21 @@ fn default_sequence(model: &Model) -> Vec<StripStep> {
             },
         });
     }
-    let valvetrain = names_where(&|b| group_of(b) == Some(FrictionGroup::Valvetrain) || b.tag == "camshaft");
-    let cylinders = names_where(&|b| b.tag == "cylinder");
+    let valvetrain = names_where(&|b, t| by_group(b, t, FrictionGroup::Valvetrain) || matches!(t, Teardown::WithHead));
+    let cylinders: Vec<(String, &str, &str)> = model
+        .blocks
+        .iter()
+        .filter_map(|b| match teardown_of(b) {
+            Teardown::Cylinder { open_parameter, open_value } => Some((b.name.clone(), open_parameter, open_value)),
+            _ => None,
+        })
+        .collect();
     if !valvetrain.is_empty() || !cylinders.is_empty() {
         let set = cylinders
             .iter()
-            .map(|c| {
+            .map(|(c, parameter, value)| {
                 let o = generated("open cylinders");
-                (format!("{c}.model"), Node { kind: NodeKind::Str("open".into()), origin: o.clone() }, o)
+                (format!("{c}.{parameter}"), Node { kind: NodeKind::Str(value.to_string()), origin: o.clone() }, o)
             })
             .collect();
         steps.push(StripStep {
@@ -316,39 +325,58 @@ fn default_sequence(model: &Model) -> Vec<StripStep> {
             },
         });
     }
-    let crank = model.blocks.iter().find(|b| b.tag == "crankshaft").map(|b| b.name.clone());
-    let rods = names_where(&|b| b.tag == "conrod");
-    if let (Some(crank), false) = (crank, rods.is_empty()) {
-        let pcu = names_where(&|b| {
-            group_of(b) == Some(FrictionGroup::PowerCylinder) || matches!(b.tag.as_str(), "conrod" | "cylinder")
+    let crank = model.blocks.iter().find_map(|b| match teardown_of(b) {
+        Teardown::Crankshaft { throw_force, throw_angle, speed } => Some((b, throw_force, throw_angle, speed)),
+        _ => None,
+    });
+    let rods: Vec<&ModelBlock> =
+        model.blocks.iter().filter(|b| matches!(teardown_of(b), Teardown::ConRod { .. })).collect();
+    if let (Some((crank_block, pin_force, pin_angle, crank_speed)), false) = (crank, rods.is_empty()) {
+        let crank = crank_block.name.as_str();
+        let crank_ports = registry::block_type(&crank_block.tag).expect("a catalogued type").ports;
+        let (pin_force, pin_angle, crank_speed) = (
+            crank_ports.input(pin_force).name,
+            crank_ports.output(pin_angle).name,
+            crank_ports.output(crank_speed).name,
+        );
+        let pcu = names_where(&|b, t| {
+            by_group(b, t, FrictionGroup::PowerCylinder)
+                || matches!(t, Teardown::ConRod { .. } | Teardown::Cylinder { .. })
         });
         let mut add = Vec::new();
         let mut connections = Vec::new();
         for rod in &rods {
+            let Teardown::ConRod { throw_force, master_weight } = teardown_of(rod) else { continue };
+            let rod_force = registry::block_type(&rod.tag).expect("a catalogued type").ports.output(throw_force).name;
             // The pin this rod drives: its `throw_force -> crank.throw_force[k]` connection.
             let Some(k) = model.connections.iter().find_map(|c| {
-                (c.from.block == *rod && c.from.port == "throw_force" && c.to.block == crank)
-                    .then(|| c.to.port.strip_prefix("throw_force[")?.strip_suffix(']')?.parse::<u32>().ok())
+                (c.from.block == rod.name && c.from.port == rod_force && c.to.block == crank)
+                    .then(|| {
+                        c.to.port.strip_prefix(pin_force)?.strip_prefix('[')?.strip_suffix(']')?.parse::<u32>().ok()
+                    })
                     .flatten()
             }) else {
                 continue;
             };
-            let Some((mass, radius)) = rotating_mass(model, rod) else { continue };
-            let name = format!("bobweight{k}");
-            let o = generated("bobweights");
-            let text = |s: String| Node { kind: NodeKind::Str(s), origin: o.clone() };
-            let entry = Node {
-                kind: NodeKind::Map(vec![
-                    ("type".into(), text("bobweight".into())),
-                    ("mass".into(), text(format!("{mass} kg"))),
-                    ("crank_radius".into(), text(format!("{radius} m"))),
-                ]),
-                origin: o.clone(),
+            let Some(weight) = master_weight(rod.spec.as_ref()) else { continue };
+            let Some(weight_type) = registry::block_type(weight.typetag_name()) else { continue };
+            let Teardown::MasterWeight { throw_angle, crank_speed: weight_speed, throw_force: weight_force } =
+                weight_type.roles.teardown
+            else {
+                continue;
             };
-            add.push((name.clone(), entry));
-            connections.push((format!("{crank}.throw_angle[{k}] -> {name}.throw_angle"), o.clone()));
-            connections.push((format!("{crank}.speed -> {name}.crank_speed"), o.clone()));
-            connections.push((format!("{name}.throw_force -> {crank}.throw_force[{k}]"), o.clone()));
+            let (w_angle, w_speed, w_force) = (
+                weight_type.ports.input(throw_angle).name,
+                weight_type.ports.input(weight_speed).name,
+                weight_type.ports.output(weight_force).name,
+            );
+            let name = format!("{}{k}", weight_type.tag);
+            let o = generated("bobweights");
+            let Ok(value) = serde_yaml::to_value(&weight) else { continue };
+            add.push((name.clone(), Node::from_yaml(&value, &o)));
+            connections.push((format!("{crank}.{pin_angle}[{k}] -> {name}.{w_angle}"), o.clone()));
+            connections.push((format!("{crank}.{crank_speed} -> {name}.{w_speed}"), o.clone()));
+            connections.push((format!("{name}.{w_force} -> {crank}.{pin_force}[{k}]"), o.clone()));
         }
         let bobweights: Vec<String> = add.iter().map(|(n, _)| n.clone()).collect();
         steps.push(StripStep {
@@ -380,14 +408,9 @@ fn default_sequence(model: &Model) -> Vec<StripStep> {
     steps
 }
 
-/// The rotating mass of a con-rod's two-mass model, `m_rod (1 - a / l)`, and its crank radius.
-fn rotating_mass(model: &Model, rod: &str) -> Option<(f64, f64)> {
-    let b = model.block(rod)?;
-    let mut value = serde_yaml::to_value(&b.spec).ok()?;
-    value.as_mapping_mut()?.remove("type");
-    let spec: ConrodSpec = serde_yaml::from_value(value).ok()?;
-    let l = spec.length.si();
-    Some((spec.rod_mass.si() * (1.0 - spec.rod_cg_from_big_end.si() / l), spec.crank_radius.si()))
+/// What the strip test does with a block: its type's catalogue role.
+fn teardown_of(b: &ModelBlock) -> Teardown {
+    registry::block_type(&b.tag).map_or(Teardown::ByGroup, |t| t.roles.teardown)
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -24,8 +24,9 @@ use std::path::Path;
 
 use indexmap::IndexMap;
 use serde::Serialize;
-use tribograph_components::block::{BlockSpec, OperatingPoint};
-use tribograph_components::blocks::oil_thermal::OilThermalSpec;
+use tribograph_components::block::{BlockSpec, OperatingPoint, OutputPort};
+use tribograph_components::blocks::oil_thermal::{self, OilThermalSpec};
+use tribograph_components::units::Temperature;
 
 use super::{run, RunError, RunResult};
 use crate::model::{Model, ModelError};
@@ -124,20 +125,28 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
     if settings.duration / settings.step > 10_000.0 {
         return Err(bad("step", "more than 10000 macro steps".to_string()).into());
     }
-    let thermal: Vec<usize> =
-        model.blocks.iter().enumerate().filter(|(_, b)| b.tag == "oil_thermal").map(|(i, _)| i).collect();
+    let thermal_type = oil_thermal::TYPE.tag;
+    let thermal: Vec<usize> = model
+        .blocks
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| b.spec.as_any().is::<OilThermalSpec>())
+        .map(|(i, _)| i)
+        .collect();
     let index = match thermal.as_slice() {
         [i] => *i,
-        [] => return Err(ModelError::new("a warm-up needs an `oil_thermal` block in the model")
-            .help(
-                "add one (`tribograph list oil_thermal`), connect `*.friction_power -> thermal.friction_power` and \
-                     its `oil_temperature` to the film blocks",
-            )
-            .into()),
+        [] => {
+            return Err(ModelError::new(format!("a warm-up needs an `{thermal_type}` block in the model"))
+                .help(format!(
+                "add one (`tribograph list {thermal_type}`), connect `*.friction_power -> thermal.friction_power` and \
+                     its `oil_temperature` to the film blocks"
+            ))
+                .into())
+        }
         _ => {
             let names: Vec<&str> = thermal.iter().map(|&i| model.blocks[i].name.as_str()).collect();
             return Err(ModelError::new(format!(
-                "a warm-up integrates one `oil_thermal` block, the model has {}: {}",
+                "a warm-up integrates one `{thermal_type}` block, the model has {}: {}",
                 names.len(),
                 names.join(", ")
             ))
@@ -145,19 +154,12 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
         }
     };
     let name = model.blocks[index].name.clone();
-    let mut original = serde_yaml::to_value(&model.blocks[index].spec).expect("block spec serializes");
-    if let serde_yaml::Value::Mapping(m) = &mut original {
-        m.remove("initial_oil_temperature");
-        m.remove("initial_structure_temperature");
-    }
-    let typed: OilThermalSpec = {
-        let mut v = original.clone();
-        if let serde_yaml::Value::Mapping(m) = &mut v {
-            m.remove("type");
-        }
-        serde_yaml::from_value(v).map_err(|e| ModelError::new(e.to_string()).block(&name))?
+    let Some(spec) = model.blocks[index].spec.as_any().downcast_ref::<OilThermalSpec>() else {
+        unreachable!("selected by its spec type")
     };
-    let physics = typed.model().map_err(|e| model.build_error(&model.blocks[index], e))?;
+    let original =
+        OilThermalSpec { initial_oil_temperature: None, initial_structure_temperature: None, ..spec.clone() };
+    let physics = original.model().map_err(|e| model.build_error(&model.blocks[index], e))?;
     let start = settings.start_temperature.unwrap_or(physics.ambient_temperature);
     if !(start.is_finite() && start > 0.0) {
         return Err(bad("start_temperature", format!("not an absolute temperature: {start} K")).into());
@@ -169,20 +171,19 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
 }
 
 /// The block spec `original` with its initial temperatures set (K).
-fn spec_with(original: &serde_yaml::Value, oil: f64, structure: f64) -> Result<Box<dyn BlockSpec>, ModelError> {
-    let mut v = original.clone();
-    if let serde_yaml::Value::Mapping(m) = &mut v {
-        m.insert("initial_oil_temperature".into(), oil.into());
-        m.insert("initial_structure_temperature".into(), structure.into());
-    }
-    serde_yaml::from_value(v).map_err(|e| ModelError::new(format!("oil_thermal spec: {e}")))
+fn spec_with(original: &OilThermalSpec, oil: f64, structure: f64) -> Result<Box<dyn BlockSpec>, ModelError> {
+    Ok(Box::new(OilThermalSpec {
+        initial_oil_temperature: Some(Temperature(oil)),
+        initial_structure_temperature: Some(Temperature(structure)),
+        ..original.clone()
+    }))
 }
 
 fn integrate(
     model: &mut Model,
     index: usize,
     name: &str,
-    original: &serde_yaml::Value,
+    original: &OilThermalSpec,
     op: OperatingPoint,
     settings: WarmupSettings,
     start: f64,
@@ -196,13 +197,14 @@ fn integrate(
             oil_deg_c: t[0] - 273.15,
             error: Box::new(e),
         })?;
-        let mean = |port: &str| -> Result<f64, WarmupError> {
+        let mean = |port: OutputPort| -> Result<f64, WarmupError> {
+            let port = oil_thermal::PORTS.output(port).name;
             let column = result
                 .column(&format!("{name}.{port}"))
                 .ok_or_else(|| ModelError::new(format!("block `{name}` has no output `{port}`")).block(name))?;
             Ok(result.raw.signal_means[column.offset])
         };
-        let rates = [mean("oil_temperature_rate")?, mean("structure_temperature_rate")?];
+        let rates = [mean(oil_thermal::OUT.oil_temperature_rate)?, mean(oil_thermal::OUT.structure_temperature_rate)?];
         for w in &result.summary.warnings {
             if !warnings.contains(w) {
                 warnings.push(w.clone());
