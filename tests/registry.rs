@@ -86,3 +86,68 @@ fn parameter_tables_show_units_and_defaults() {
     let mu = params.iter().find(|p| p.name == "friction_coefficient").unwrap();
     assert!(mu.default.is_some());
 }
+
+/// The catalogue roles hold together: one type drives the dynamometer through a torque output;
+/// one type defines the oil; a con-rod's master weight, built from the con-rod's own example, is
+/// a catalogued type with the master-weight role, carries the rod's rotating mass
+/// `m_rod (1 - a / l)` and builds; the crankshaft's pin ports are arrays and a cylinder's open
+/// setting is a value its spec accepts; every port a role names is of the quantity its section
+/// draws.
+#[test]
+fn catalogue_roles_are_consistent() {
+    use tribograph_components::block::{OutputRole, Quantity, Teardown};
+    use tribograph_components::registry::block_type;
+    let drives: Vec<_> = block_types().iter().filter(|t| t.roles.dynamometer_torque.is_some()).collect();
+    assert_eq!(drives.len(), 1, "one type drives the dynamometer");
+    let torque = drives[0].ports.output(drives[0].roles.dynamometer_torque.unwrap());
+    assert_eq!((torque.quantity, torque.role), (Quantity::Torque, OutputRole::Signal));
+    assert_eq!(block_types().iter().filter(|t| t.roles.defines_oil).count(), 1, "one type defines the oil");
+    let mut rods = 0;
+    for bt in block_types() {
+        match bt.roles.teardown {
+            Teardown::ConRod { throw_force, master_weight } => {
+                rods += 1;
+                assert_eq!(bt.ports.output(throw_force).quantity, Quantity::ForceVector);
+                let spec: Box<dyn BlockSpec> = serde_yaml::from_str(bt.example).unwrap();
+                let weight = master_weight(spec.as_ref()).expect("the example's master weight");
+                let weight_type = block_type(weight.typetag_name()).expect("a catalogued type");
+                assert!(matches!(weight_type.roles.teardown, Teardown::MasterWeight { .. }), "{}", weight_type.tag);
+                // The rod's rotating mass, from its example's own numbers.
+                let rod: serde_yaml::Value = serde_yaml::from_str(bt.example).unwrap();
+                let si = |k: &str| -> f64 {
+                    let (v, unit) = rod[k].as_str().unwrap().split_once(' ').unwrap();
+                    let scale = match unit {
+                        "kg" | "m" => 1.0,
+                        "g" | "mm" => 1e-3,
+                        other => panic!("{k}: unit {other} not handled by this test"),
+                    };
+                    v.parse::<f64>().unwrap() * scale
+                };
+                let expected = si("rod_mass") * (1.0 - si("rod_cg_from_big_end") / si("length"));
+                let printed: serde_yaml::Value = serde_yaml::to_value(&weight).unwrap();
+                let mass: f64 = printed["mass"].as_str().unwrap().trim_end_matches(" kg").parse().unwrap();
+                assert!((mass - expected).abs() <= 1e-12 * expected, "{mass} vs {expected}");
+                let again: Box<dyn BlockSpec> = serde_yaml::from_value(printed).expect("the master weight deserializes");
+                assert_eq!(again.typetag_name(), weight_type.tag);
+            }
+            Teardown::Crankshaft { throw_force, throw_angle, speed } => {
+                assert!(bt.ports.input(throw_force).array && bt.ports.output(throw_angle).array);
+                assert_eq!(bt.ports.output(speed).quantity, Quantity::AngularVelocity);
+            }
+            Teardown::Cylinder { open_parameter, open_value } => {
+                let yaml = format!("{}{open_parameter}: {open_value}\n", bt.example);
+                serde_yaml::from_str::<Box<dyn BlockSpec>>(&yaml).expect("the open setting is a valid spec");
+            }
+            _ => {}
+        }
+        let feeds = bt.roles.report;
+        if let Some(b) = feeds.journal_bearing {
+            assert_eq!(bt.ports.output(b.min_film_thickness).quantity, Quantity::Length);
+            assert_eq!(bt.ports.output(b.peak_pressure).quantity, Quantity::Pressure);
+        }
+        for &f in feeds.films {
+            assert_eq!(bt.ports.output(f).quantity, Quantity::Length, "{}: film {}", bt.tag, bt.ports.output(f).name);
+        }
+    }
+    assert_eq!(rods, 1);
+}

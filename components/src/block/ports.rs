@@ -321,10 +321,10 @@ macro_rules! ports {
         };
         #[allow(non_camel_case_types, dead_code, clippy::enum_variant_names)]
         #[repr(usize)]
-        enum PortsInputIndex { $( $in_name ),* }
+        enum PortsInputIndex { $( $in_name, )* PortsCount }
         #[allow(non_camel_case_types, dead_code, clippy::enum_variant_names)]
         #[repr(usize)]
-        enum PortsOutputIndex { $( $out_name ),* }
+        enum PortsOutputIndex { $( $out_name, )* PortsCount }
         /// The input ports, by name: typed indices into [`PORTS`].
         #[derive(Clone, Copy, Debug)]
         #[allow(dead_code)]
