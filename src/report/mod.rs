@@ -5,11 +5,14 @@
 //! directory and is renamed into place only when every file of the set has been written.
 
 pub mod html;
+pub mod names;
 pub mod plots;
 
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+
+pub use names::point_dir_name;
 
 use crate::study::RunResult;
 
@@ -137,19 +140,6 @@ fn stage_run(set: &mut FileSet, prefix: &str, r: &RunResult) -> Result<(), Write
     set.add(&format!("{prefix}fmep.csv"), fmep_csv(r).as_bytes())?;
     set.add(&format!("{prefix}traces.csv"), traces_csv(r).as_bytes())?;
     set.add(&format!("{prefix}traces_units.csv"), traces_units_csv(r).as_bytes())
-}
-
-/// Name of the per-point directory of a sweep.
-pub fn point_dir_name(r: &RunResult) -> String {
-    let op = &r.summary.operating_point;
-    match op.mode {
-        tribograph_components::block::EngineMode::Motored => {
-            format!("point_{:04.0}rpm_{:03.0}degC", op.speed_rpm, op.oil_temperature_deg_c)
-        }
-        tribograph_components::block::EngineMode::Fired => {
-            format!("point_{:04.0}rpm_{:03.0}degC_load{:.3}", op.speed_rpm, op.oil_temperature_deg_c, op.load)
-        }
-    }
 }
 
 /// `sweep.csv`: one row per operating point.

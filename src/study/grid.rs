@@ -1,0 +1,130 @@
+//! Sweep grids: the operating points of a sweep (speed x oil temperature x load, for each oil),
+//! the model each oil runs on, and running the grid oil by oil.
+//!
+//! An axis left unset takes the model's own value: its operating point's speed and oil
+//! temperature, its mode and load, its own oil. Behind `tribograph sweep`.
+
+use tribograph_components::block::{EngineMode, OperatingPoint};
+
+use super::{RunError, RunResult};
+use crate::model::{load, LoadOptions, Model, ModelError, ModelSource};
+use crate::sim::SimError;
+
+/// The axes of a sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    /// Crankshaft speeds, rad/s.
+    pub speeds: Vec<f64>,
+    /// Oil temperatures, K.
+    pub oil_temperatures: Vec<f64>,
+    /// Loads (fired, scale on the cylinder pressure above the motored curve); `None` keeps the
+    /// model's operating point mode and load.
+    pub loads: Vec<Option<f64>>,
+    /// Oils: `model` (the model's own) and/or library oils (`sae_10w30`).
+    pub oils: Vec<String>,
+}
+
+/// A sweep that failed.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The model could not be built or wired.
+    #[error("{0}")]
+    Model(#[from] ModelError),
+    /// A point failed to solve.
+    #[error("oil {oil}, operating point {speed_rpm:.0} rpm: {error}")]
+    Solver {
+        /// The oil of the failed point.
+        oil: String,
+        /// Its speed, rev/min.
+        speed_rpm: f64,
+        /// The failure.
+        error: SimError,
+    },
+}
+
+impl Grid {
+    /// The grid of `model` over the given axes; an axis given as `None` takes the model's own
+    /// value (one speed, one oil temperature, its mode and load, the oil `model`).
+    pub fn new(
+        model: &Model,
+        speeds: Option<Vec<f64>>,
+        oil_temperatures: Option<Vec<f64>>,
+        loads: Option<Vec<f64>>,
+        oils: Option<Vec<String>>,
+    ) -> Grid {
+        let base = model.operating_point.to_runtime();
+        Grid {
+            speeds: speeds.unwrap_or_else(|| vec![base.speed]),
+            oil_temperatures: oil_temperatures.unwrap_or_else(|| vec![base.oil_temperature]),
+            loads: match loads {
+                Some(l) => l.into_iter().map(Some).collect(),
+                None => vec![None],
+            },
+            oils: oils.unwrap_or_else(|| vec!["model".to_string()]),
+        }
+    }
+
+    /// The operating points of one oil, in `sweep.csv` row order: load outermost, then oil
+    /// temperature, speed innermost. A given load makes the point fired.
+    pub fn points(&self, model: &Model) -> Vec<OperatingPoint> {
+        let mut points = Vec::new();
+        for &l in &self.loads {
+            for &t in &self.oil_temperatures {
+                points.extend(self.speeds.iter().map(|&s| {
+                    let mut op = super::operating_point(model, Some(s), Some(t));
+                    if let Some(l) = l {
+                        op.mode = EngineMode::Fired;
+                        op.load = l;
+                    }
+                    op
+                }));
+            }
+        }
+        points
+    }
+
+    /// The model of each oil, in oil order: `source` reloaded with `options` and the oil swap of
+    /// [`super::oil_swap`] (none for `model`), each checked end to end.
+    pub fn oil_models(
+        &self,
+        source: &ModelSource,
+        options: &LoadOptions,
+        model: &Model,
+    ) -> Result<Vec<Model>, ModelError> {
+        let mut models = Vec::new();
+        for o in &self.oils {
+            let mut opts = options.clone();
+            opts.edits.extend(super::oil_swap(model, o)?);
+            let om = load(source, &opts)?;
+            super::check(&om)?;
+            models.push(om);
+        }
+        Ok(models)
+    }
+}
+
+/// Run `points` on each oil's model (from [`Grid::oil_models`]), oil by oil, each oil's points in
+/// parallel; results per oil in oil order, then in point order. The first failure, in that
+/// order, is the error. `progress` is called after each point.
+pub fn run_grid(
+    grid: &Grid,
+    models: &[Model],
+    points: &[OperatingPoint],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<RunResult>>, SweepError> {
+    let mut per_oil = Vec::new();
+    for (o, om) in grid.oils.iter().zip(models) {
+        let mut ok = Vec::new();
+        for (op, r) in points.iter().zip(super::sweep(om, points, progress)) {
+            match r {
+                Ok(r) => ok.push(r),
+                Err(RunError::Model(e)) => return Err(e.into()),
+                Err(RunError::Solver { error, .. }) => {
+                    return Err(SweepError::Solver { oil: o.clone(), speed_rpm: op.rpm(), error })
+                }
+            }
+        }
+        per_oil.push(ok);
+    }
+    Ok(per_oil)
+}
