@@ -45,3 +45,18 @@ pub fn oil_report_file(file: &Path, oil: &str, oils: usize) -> PathBuf {
 pub fn partial_dir(dir: &Path) -> PathBuf {
     dir.join("partial")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_oil_keeps_the_given_names_several_get_one_each() {
+        assert_eq!(oil_sweep_dir(Path::new("out"), "model", 1), Path::new("out"));
+        assert_eq!(oil_sweep_dir(Path::new("out"), "sae_10w30", 2), Path::new("out/sae_10w30"));
+        assert_eq!(oil_report_file(Path::new("r/map.html"), "model", 1), Path::new("r/map.html"));
+        assert_eq!(oil_report_file(Path::new("r/map.html"), "sae_10w30", 2), Path::new("r/map-sae_10w30.html"));
+        assert_eq!(oil_report_file(Path::new("map"), "model", 3), Path::new("map-model.html"));
+        assert_eq!(partial_dir(Path::new("out")), Path::new("out/partial"));
+    }
+}

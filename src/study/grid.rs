@@ -128,3 +128,58 @@ pub fn run_grid(
     }
     Ok(per_oil)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> (ModelSource, Model) {
+        let source =
+            ModelSource::File(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/models/single_cylinder.yaml").into());
+        let model = load(&source, &LoadOptions::default()).expect("the fixture loads");
+        (source, model)
+    }
+
+    #[test]
+    fn unset_axes_take_the_models_operating_point() {
+        let (_, m) = model();
+        let grid = Grid::new(&m, None, None, None, None);
+        let base = m.operating_point.to_runtime();
+        assert_eq!(grid.speeds, vec![base.speed]);
+        assert_eq!(grid.oil_temperatures, vec![base.oil_temperature]);
+        assert_eq!(grid.loads, vec![None]);
+        assert_eq!(grid.oils, vec!["model".to_string()]);
+        let points = grid.points(&m);
+        assert_eq!(points.len(), 1);
+        assert_eq!((points[0].mode, points[0].load), (base.mode, base.load));
+    }
+
+    #[test]
+    fn points_run_load_then_temperature_then_speed_and_a_load_fires() {
+        let (_, m) = model();
+        let grid = Grid::new(&m, Some(vec![100.0, 200.0]), Some(vec![300.0, 350.0]), Some(vec![0.5, 1.0]), None);
+        let points = grid.points(&m);
+        let axes: Vec<(f64, f64, f64)> = points.iter().map(|p| (p.load, p.oil_temperature, p.speed)).collect();
+        let mut expected = Vec::new();
+        for l in [0.5, 1.0] {
+            for t in [300.0, 350.0] {
+                for s in [100.0, 200.0] {
+                    expected.push((l, t, s));
+                }
+            }
+        }
+        assert_eq!(axes, expected);
+        assert!(points.iter().all(|p| p.mode == EngineMode::Fired));
+    }
+
+    #[test]
+    fn each_oil_reloads_the_model_and_an_unknown_oil_is_a_model_error() {
+        let (source, m) = model();
+        let options = LoadOptions::default();
+        let grid = Grid::new(&m, None, None, None, Some(vec!["model".into(), "sae_10w30".into()]));
+        let models = grid.oil_models(&source, &options, &m).expect("both oils load");
+        assert_eq!(models.len(), 2);
+        let bad = Grid::new(&m, None, None, None, Some(vec!["no_such_oil".into()]));
+        assert!(bad.oil_models(&source, &options, &m).is_err());
+    }
+}
