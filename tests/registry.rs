@@ -127,7 +127,8 @@ fn catalogue_roles_are_consistent() {
                 let printed: serde_yaml::Value = serde_yaml::to_value(&weight).unwrap();
                 let mass: f64 = printed["mass"].as_str().unwrap().trim_end_matches(" kg").parse().unwrap();
                 assert!((mass - expected).abs() <= 1e-12 * expected, "{mass} vs {expected}");
-                let again: Box<dyn BlockSpec> = serde_yaml::from_value(printed).expect("the master weight deserializes");
+                let again: Box<dyn BlockSpec> =
+                    serde_yaml::from_value(printed).expect("the master weight deserializes");
                 assert_eq!(again.typetag_name(), weight_type.tag);
             }
             Teardown::Crankshaft { throw_force, throw_angle, speed } => {
