@@ -1,6 +1,7 @@
 //! The integration tests of tribograph: one test binary, a module per area.
 //!
-//! - `model_errors`: every class of bad input gives one located, helpful error;
+//! - `model_errors`: bad input never panics; the CLI's exit code and stderr on a bad model;
+//! - `bad_models`: the models of `tests/bad_models/`, each with its error kind and diagnostic;
 //! - `simulation`: energy balance, convergence, determinism across thread counts, failures
 //!   that keep their partial results;
 //! - `registry`: every block type deserializes and builds from its example; the schema;
@@ -11,6 +12,7 @@
 //! - `studies`: designs of experiments, sensitivities.
 //! - `power_cylinder`: the mixed skirt (secondary motion) on the library MD13.
 
+mod bad_models;
 mod bearings;
 mod cli;
 mod common;

@@ -1,0 +1,10 @@
+# kind: block_name
+model: tiny
+engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}
+operating_point: {speed: 2000 rpm}
+blocks:
+  1st_main:
+    type: journal_bearing
+    diameter: 55 mm
+    width: 20 mm
+    clearance: 25 um

@@ -1,0 +1,4 @@
+# kind: missing_parameter
+model: tiny
+engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}
+blocks: {}

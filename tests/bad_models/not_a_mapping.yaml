@@ -1,0 +1,3 @@
+# kind: shape
+- model: tiny
+- engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}

@@ -1,0 +1,7 @@
+# kind: override
+model: tiny
+engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}
+operating_point: {speed: 2000 rpm}
+blocks: {}
+overrides:
+  clearance: 30 um

@@ -1,0 +1,10 @@
+# kind: invalid_value
+model: tiny
+engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}
+operating_point: {speed: 2000 rpm}
+blocks:
+  main:
+    type: journal_bearing
+    diameter: 55 mm
+    width: 20 furlongs
+    clearance: 25 um
