@@ -98,6 +98,7 @@ fn every_bad_model_gives_its_error() {
         let text = std::fs::read_to_string(file).expect("readable");
         let h = header(&text, rel);
         let e = error_of(rel, &h);
+        assert_eq!(e.kind().name(), h.kind, "{}: {e}", rel.display());
         let stem = file.file_stem().and_then(|s| s.to_str()).expect("a UTF-8 name");
         insta::assert_snapshot!(stem, render(&e));
     }

@@ -11,9 +11,9 @@ use std::collections::HashMap;
 
 use petgraph::algo::{tarjan_scc, toposort};
 use petgraph::graph::{DiGraph, NodeIndex};
-use tribograph_components::block::{Block, Cost, FrictionGroup, InputKind};
+use tribograph_components::block::{Block, Cost, FrictionGroup, InputKind, Interface, Port};
 
-use crate::model::{Connection, Model, ModelError};
+use crate::model::{Connection, Model, ModelError, ModelErrorKind};
 
 mod phasing;
 pub use phasing::Slave;
@@ -117,7 +117,7 @@ pub struct Compiled {
 }
 
 /// The names of `ports`, and the one nearest to `wanted` if it looks like a typo of it.
-fn port_names(ports: &[tribograph_components::block::Port], wanted: &str) -> String {
+fn port_names(ports: &[Port], wanted: &str) -> String {
     let names: Vec<&str> = ports.iter().map(|p| p.name.as_str()).collect();
     if names.is_empty() {
         return "none".to_string();
@@ -128,15 +128,53 @@ fn port_names(ports: &[tribograph_components::block::Port], wanted: &str) -> Str
     }
 }
 
-/// Check and compile `model` with its built blocks.
+/// Check and compile `model` with its built blocks, in five stages:
+/// [`layout_signals`] (a slot for every output, each block's local buffer and states) ->
+/// [`resolve_connections`] and [`wire_inputs`] (every input to its slot, sum or constant) ->
+/// [`SectionGraph::build`] (sections in dependency order, or the algebraic loop) ->
+/// [`schedule_stages`] (levels of independent sections, and which run in parallel) ->
+/// [`find_slaves`] (master/slave phasing), then the friction breakdown's entries.
 pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us: f64) -> Result<Compiled, ModelError> {
-    let index: HashMap<&str, usize> = model.blocks.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect();
-    let ifaces: Vec<_> = blocks.iter().map(|b| b.interface().clone()).collect();
+    let ifaces: Vec<Interface> = blocks.iter().map(|b| b.interface().clone()).collect();
+    let mut layout = layout_signals(model, &blocks, &ifaces)?;
+    let feeds = resolve_connections(model, &ifaces)?;
+    wire_inputs(model, &ifaces, &feeds, &mut layout)?;
+    let sections = SectionGraph::build(model, &ifaces, &feeds)?;
+    let schedule = schedule_stages(&sections, &blocks, parallel_threshold_us);
+    let slaves = find_slaves(model, &blocks, &ifaces, &feeds, &sections);
+    let friction = friction_entries(model, &blocks, &ifaces, &layout.wiring);
+    let SignalLayout { signals, wiring, n_states } = layout;
+    Ok(Compiled {
+        slaves,
+        friction,
+        names: model.blocks.iter().map(|b| b.name.clone()).collect(),
+        tags: model.blocks.iter().map(|b| b.tag.clone()).collect(),
+        blocks,
+        wiring,
+        signals,
+        n_states,
+        schedule,
+    })
+}
 
-    // Signal layout: every output gets a slot.
-    let mut signals: Vec<f64> = Vec::new();
-    let mut wiring: Vec<BlockWiring> = Vec::with_capacity(blocks.len());
-    let mut n_states = 0;
+/// The signal buffer's layout as the stages build it up.
+struct SignalLayout {
+    /// Initial values of every slot: outputs first (block by block), then the constants of
+    /// open inputs and the slots of sums.
+    signals: Vec<f64>,
+    /// Per block; the inputs are filled in by [`wire_inputs`].
+    wiring: Vec<BlockWiring>,
+    /// Number of states.
+    n_states: usize,
+}
+
+/// Stage 1, layout: every output gets a slot of the signal buffer (block by block, outputs in
+/// declared order), every block a local output buffer and a range of the state vector, every
+/// section the runs it copies back. Guarantees to the next stages that the sections of each
+/// block write each of its outputs exactly once (else an internal error), and that the output
+/// slots are the first slots of the buffer; inputs are not wired yet.
+fn layout_signals(model: &Model, blocks: &[Box<dyn Block>], ifaces: &[Interface]) -> Result<SignalLayout, ModelError> {
+    let mut layout = SignalLayout { signals: Vec::new(), wiring: Vec::with_capacity(blocks.len()), n_states: 0 };
     for (bi, iface) in ifaces.iter().enumerate() {
         let mut output_offsets = Vec::new();
         let mut local = Vec::new();
@@ -144,32 +182,16 @@ pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us
         let mut local_len = 0;
         for p in &iface.outputs {
             let w = p.quantity.width();
-            output_offsets.push(signals.len());
+            output_offsets.push(layout.signals.len());
             local.push(local_len);
             widths.push(w);
             local_len += w;
-            signals.extend(std::iter::repeat_n(0.0, w));
+            layout.signals.extend(std::iter::repeat_n(0.0, w));
         }
-        let section_copies: Vec<Vec<(usize, usize, usize)>> = iface
-            .sections
-            .iter()
-            .map(|sec| {
-                let mut outs = sec.outputs.clone();
-                outs.sort_unstable();
-                let mut runs: Vec<(usize, usize, usize)> = Vec::new();
-                for o in outs {
-                    let (lo, go, w) = (local[o], output_offsets[o], widths[o]);
-                    match runs.last_mut() {
-                        Some(r) if r.0 + r.2 == lo && r.1 + r.2 == go => r.2 += w,
-                        _ => runs.push((lo, go, w)),
-                    }
-                }
-                runs
-            })
-            .collect();
-        let states = n_states..n_states + iface.states.len();
-        n_states += iface.states.len();
-        wiring.push(BlockWiring {
+        let section_copies = section_copies(iface, &local, &output_offsets, &widths);
+        let states = layout.n_states..layout.n_states + iface.states.len();
+        layout.n_states += iface.states.len();
+        layout.wiring.push(BlockWiring {
             input_offsets: Vec::new(),
             section_sums: vec![Vec::new(); iface.sections.len()],
             all_sums: Vec::new(),
@@ -181,51 +203,87 @@ pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us
             states,
             group: model.blocks[bi].group.or(blocks[bi].default_group()),
         });
-        // Sections must cover every output exactly once (a block bug, not a user error).
-        let mut covered = vec![0; iface.outputs.len()];
-        for s in &iface.sections {
-            for &o in &s.outputs {
-                covered[o] += 1;
+        check_sections_cover_outputs(model, bi, iface)?;
+    }
+    Ok(layout)
+}
+
+/// Per section: the runs `(local start, signal start, length)` its outputs occupy, merged
+/// where contiguous.
+fn section_copies(
+    iface: &Interface,
+    local: &[usize],
+    offsets: &[usize],
+    widths: &[usize],
+) -> Vec<Vec<(usize, usize, usize)>> {
+    iface
+        .sections
+        .iter()
+        .map(|sec| {
+            let mut outs = sec.outputs.clone();
+            outs.sort_unstable();
+            let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+            for o in outs {
+                let (lo, go, w) = (local[o], offsets[o], widths[o]);
+                match runs.last_mut() {
+                    Some(r) if r.0 + r.2 == lo && r.1 + r.2 == go => r.2 += w,
+                    _ => runs.push((lo, go, w)),
+                }
             }
-        }
-        if covered.iter().any(|&c| c != 1) {
-            return Err(ModelError::new(format!(
-                "internal error: the sections of block type `{}` do not write every output once",
-                model.blocks[bi].tag
-            ))
-            .block(&model.blocks[bi].name));
+            runs
+        })
+        .collect()
+}
+
+/// Sections must cover every output exactly once (a block bug, not a user error).
+fn check_sections_cover_outputs(model: &Model, bi: usize, iface: &Interface) -> Result<(), ModelError> {
+    let mut covered = vec![0; iface.outputs.len()];
+    for s in &iface.sections {
+        for &o in &s.outputs {
+            covered[o] += 1;
         }
     }
+    if covered.iter().any(|&c| c != 1) {
+        return Err(ModelError::new(
+            ModelErrorKind::Internal,
+            format!(
+                "internal error: the sections of block type `{}` do not write every output once",
+                model.blocks[bi].tag
+            ),
+        )
+        .block(&model.blocks[bi].name));
+    }
+    Ok(())
+}
 
-    // Resolve connections.
-    // Per block, per input: the (source block, source output, connection) feeding it.
-    type Feeds<'c> = Vec<Vec<Vec<(usize, usize, &'c Connection)>>>;
+/// One connection feeding an input: the source block, its output and the connection.
+#[derive(Clone, Copy)]
+struct Feed<'c> {
+    block: usize,
+    output: usize,
+    connection: &'c Connection,
+}
+
+/// Per block, per input: the connections feeding it, in connection order.
+type Feeds<'c> = Vec<Vec<Vec<Feed<'c>>>>;
+
+/// Stage 2a, resolve connections: every connection (in model order) to the output and input
+/// it names. Guarantees that every feed names an existing output and input of equal
+/// quantities; how many feeds an input has is not checked yet.
+fn resolve_connections<'c>(model: &'c Model, ifaces: &[Interface]) -> Result<Feeds<'c>, ModelError> {
+    let index: HashMap<&str, usize> = model.blocks.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect();
     let mut feeds: Feeds = ifaces.iter().map(|i| vec![Vec::new(); i.inputs.len()]).collect();
     for c in &model.connections {
         let fb = index[c.from.block.as_str()];
         let tb = index[c.to.block.as_str()];
         let Some(op) = ifaces[fb].outputs.iter().position(|p| p.name == c.from.port) else {
-            let is_input = ifaces[fb].inputs.iter().any(|p| p.name == c.from.port);
-            let mut e = ModelError::new(format!(
-                "connection `{}`: block `{}` has no output `{}`",
-                c.text, c.from.block, c.from.port
-            ))
-            .help(format!(
-                "outputs of `{}` ({}): {}",
-                c.from.block,
-                model.blocks[fb].tag,
-                port_names(&ifaces[fb].outputs, &c.from.port)
-            ));
-            if is_input {
-                e = e.note(format!("`{}` is an input: connections go from an output to an input", c.from.port));
-            }
-            return Err(e.at(&c.origin));
+            return Err(no_output_error(model, ifaces, fb, c));
         };
         let Some(ip) = ifaces[tb].inputs.iter().position(|p| p.name == c.to.port) else {
-            return Err(ModelError::new(format!(
-                "connection `{}`: block `{}` has no input `{}`",
-                c.text, c.to.block, c.to.port
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::UnknownPort,
+                format!("connection `{}`: block `{}` has no input `{}`", c.text, c.to.block, c.to.port),
+            )
             .help(format!(
                 "inputs of `{}` ({}): {}",
                 c.to.block,
@@ -236,109 +294,177 @@ pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us
         };
         let (oq, iq) = (ifaces[fb].outputs[op].quantity, ifaces[tb].inputs[ip].quantity);
         if oq != iq {
-            return Err(ModelError::new(format!(
-                "connection `{}`: `{}` is a {oq} but `{}` takes a {iq}",
-                c.text, c.from, c.to
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::QuantityMismatch,
+                format!("connection `{}`: `{}` is a {oq} but `{}` takes a {iq}", c.text, c.from, c.to),
+            )
             .at(&c.origin));
         }
-        feeds[tb][ip].push((fb, op, c));
+        feeds[tb][ip].push(Feed { block: fb, output: op, connection: c });
     }
+    Ok(feeds)
+}
+
+/// Connection `c` names an output its source block `fb` does not have.
+fn no_output_error(model: &Model, ifaces: &[Interface], fb: usize, c: &Connection) -> ModelError {
+    let is_input = ifaces[fb].inputs.iter().any(|p| p.name == c.from.port);
+    let mut e = ModelError::new(
+        ModelErrorKind::UnknownPort,
+        format!("connection `{}`: block `{}` has no output `{}`", c.text, c.from.block, c.from.port),
+    )
+    .help(format!(
+        "outputs of `{}` ({}): {}",
+        c.from.block,
+        model.blocks[fb].tag,
+        port_names(&ifaces[fb].outputs, &c.from.port)
+    ));
+    if is_input {
+        e = e.note(format!("`{}` is an input: connections go from an output to an input", c.from.port));
+    }
+    e.at(&c.origin)
+}
+
+/// Stage 2b, wire inputs: every input of every block (in block, then input order) reads one
+/// output's slot, a constant slot appended for an open optional input, or a sum slot appended
+/// for a summing input; each section learns the sums it must refresh. Guarantees that every
+/// required input is connected and that only summing inputs have several feeds.
+fn wire_inputs(
+    model: &Model,
+    ifaces: &[Interface],
+    feeds: &Feeds,
+    layout: &mut SignalLayout,
+) -> Result<(), ModelError> {
     for (bi, iface) in ifaces.iter().enumerate() {
         let mut offsets = Vec::with_capacity(iface.inputs.len());
         let mut sums = Vec::new();
         for (ii, port) in iface.inputs.iter().enumerate() {
             let f = &feeds[bi][ii];
             let w = port.quantity.width();
-            let src = |(fb, op, _): &(usize, usize, &Connection)| wiring[*fb].output_offsets[*op];
+            let wiring = &layout.wiring;
+            let src = |feed: &Feed| wiring[feed.block].output_offsets[feed.output];
             match (port.kind, f.len()) {
-                (InputKind::Required, 0) => {
-                    return Err(ModelError::new(format!("required input `{}` is not connected", port.name))
-                        .block(&model.blocks[bi].name)
-                        .help(format!(
-                            "connect an output carrying {} to `{}.{}`",
-                            port.quantity, model.blocks[bi].name, port.name
-                        ))
-                        .at(&model.blocks[bi].node.origin));
-                }
+                (InputKind::Required, 0) => return Err(open_input_error(model, bi, port)),
                 (InputKind::Optional, 0) => {
-                    offsets.push(signals.len());
-                    signals.extend(std::iter::repeat_n(port.default, w));
+                    offsets.push(layout.signals.len());
+                    layout.signals.extend(std::iter::repeat_n(port.default, w));
                 }
                 (InputKind::Required | InputKind::Optional, 1) => offsets.push(src(&f[0])),
-                (InputKind::Required | InputKind::Optional, _) => {
-                    let lines: Vec<String> =
-                        f.iter().map(|(_, _, c)| format!("`{}` at {}", c.text, c.origin.describe())).collect();
-                    return Err(ModelError::new(format!(
-                        "input `{}.{}` is connected {} times; it takes one connection",
-                        model.blocks[bi].name,
-                        port.name,
-                        f.len()
-                    ))
-                    .note(format!("connected by {}", lines.join(" and ")))
-                    .at(&f[1].2.origin));
-                }
+                (InputKind::Required | InputKind::Optional, _) => return Err(fan_in_error(model, bi, port, f)),
                 (InputKind::Summing, _) => {
-                    let slot = signals.len();
-                    signals.extend(std::iter::repeat_n(0.0, w));
+                    let terms = f.iter().map(src).collect::<Vec<_>>();
+                    let slot = layout.signals.len();
+                    layout.signals.extend(std::iter::repeat_n(0.0, w));
                     offsets.push(slot);
-                    sums.push((ii, slot, w, f.iter().map(src).collect::<Vec<_>>()));
+                    sums.push((ii, slot, w, terms));
                 }
             }
         }
-        wiring[bi].input_offsets = offsets;
+        let wiring = &mut layout.wiring[bi];
+        wiring.input_offsets = offsets;
         for (si, s) in iface.sections.iter().enumerate() {
-            wiring[bi].section_sums[si] = sums
+            wiring.section_sums[si] = sums
                 .iter()
                 .filter(|(ii, ..)| s.reads.contains(ii))
                 .map(|(_, slot, w, t)| (*slot, *w, t.clone()))
                 .collect();
         }
-        wiring[bi].all_sums = sums.into_iter().map(|(_, slot, w, t)| (slot, w, t)).collect();
+        wiring.all_sums = sums.into_iter().map(|(_, slot, w, t)| (slot, w, t)).collect();
     }
+    Ok(())
+}
 
-    // Section graph.
-    let mut graph: DiGraph<ScheduledSection, (usize, usize, usize, usize)> = DiGraph::new();
-    let mut node_of: Vec<Vec<NodeIndex>> = Vec::new();
-    for (bi, iface) in ifaces.iter().enumerate() {
-        node_of.push(
-            (0..iface.sections.len()).map(|si| graph.add_node(ScheduledSection { block: bi, section: si })).collect(),
-        );
-    }
-    let section_writing =
-        |bi: usize, out: usize| ifaces[bi].sections.iter().position(|s| s.outputs.contains(&out)).expect("covered");
-    for (tb, per_input) in feeds.iter().enumerate() {
-        for (ip, f) in per_input.iter().enumerate() {
-            for (fb, op, _) in f {
-                let from = node_of[*fb][section_writing(*fb, *op)];
-                for (si, s) in ifaces[tb].sections.iter().enumerate() {
-                    if s.reads.contains(&ip) {
-                        graph.update_edge(from, node_of[tb][si], (*fb, *op, tb, ip));
+/// Required input `port` of block `bi` has no connection.
+fn open_input_error(model: &Model, bi: usize, port: &Port) -> ModelError {
+    ModelError::new(ModelErrorKind::OpenInput, format!("required input `{}` is not connected", port.name))
+        .block(&model.blocks[bi].name)
+        .help(format!("connect an output carrying {} to `{}.{}`", port.quantity, model.blocks[bi].name, port.name))
+        .at(&model.blocks[bi].node.origin)
+}
+
+/// Input `port` of block `bi`, which takes one connection, has the feeds `f`.
+fn fan_in_error(model: &Model, bi: usize, port: &Port, f: &[Feed]) -> ModelError {
+    let lines: Vec<String> =
+        f.iter().map(|feed| format!("`{}` at {}", feed.connection.text, feed.connection.origin.describe())).collect();
+    ModelError::new(
+        ModelErrorKind::FanIn,
+        format!(
+            "input `{}.{}` is connected {} times; it takes one connection",
+            model.blocks[bi].name,
+            port.name,
+            f.len()
+        ),
+    )
+    .note(format!("connected by {}", lines.join(" and ")))
+    .at(&f[1].connection.origin)
+}
+
+/// An edge of the section graph: `(source block, output, destination block, input)`, or
+/// `(usize::MAX, 0, 0, 0)` from one section of a block to its next.
+type SectionEdge = (usize, usize, usize, usize);
+
+/// The section graph and a topological order of it.
+struct SectionGraph {
+    graph: DiGraph<ScheduledSection, SectionEdge>,
+    order: Vec<NodeIndex>,
+}
+
+impl SectionGraph {
+    /// Stage 3, section graph: a node per section (block by block, sections in declared
+    /// order), an edge from the section writing an output to every section reading an input it
+    /// feeds, and from each section of a block to its next. Guarantees an acyclic graph with a
+    /// topological order (else the algebraic loop, named block by block and port by port).
+    fn build(model: &Model, ifaces: &[Interface], feeds: &Feeds) -> Result<SectionGraph, ModelError> {
+        let mut graph: DiGraph<ScheduledSection, SectionEdge> = DiGraph::new();
+        let mut node_of: Vec<Vec<NodeIndex>> = Vec::new();
+        for (bi, iface) in ifaces.iter().enumerate() {
+            node_of.push(
+                (0..iface.sections.len())
+                    .map(|si| graph.add_node(ScheduledSection { block: bi, section: si }))
+                    .collect(),
+            );
+        }
+        let section_writing =
+            |bi: usize, out: usize| ifaces[bi].sections.iter().position(|s| s.outputs.contains(&out)).expect("covered");
+        for (tb, per_input) in feeds.iter().enumerate() {
+            for (ip, f) in per_input.iter().enumerate() {
+                for feed in f {
+                    let from = node_of[feed.block][section_writing(feed.block, feed.output)];
+                    for (si, s) in ifaces[tb].sections.iter().enumerate() {
+                        if s.reads.contains(&ip) {
+                            graph.update_edge(from, node_of[tb][si], (feed.block, feed.output, tb, ip));
+                        }
                     }
                 }
             }
         }
-    }
-    for nodes in &node_of {
-        for w in nodes.windows(2) {
-            graph.update_edge(w[0], w[1], (usize::MAX, 0, 0, 0));
+        for nodes in &node_of {
+            for w in nodes.windows(2) {
+                graph.update_edge(w[0], w[1], (usize::MAX, 0, 0, 0));
+            }
+        }
+        match toposort(&graph, None) {
+            Ok(order) => Ok(SectionGraph { graph, order }),
+            Err(_) => Err(loop_error(model, ifaces, &graph)),
         }
     }
-    let order = match toposort(&graph, None) {
-        Ok(order) => order,
-        Err(_) => return Err(loop_error(model, &ifaces, &graph)),
-    };
+}
 
-    // Stages: the longest path from a source.
+/// Stage 4, stages: each section's level is the longest path to it from a source; the
+/// sections of one level form a stage, sorted by (block, section). A stage runs in parallel
+/// when more than one of its sections declares a cost and their sum exceeds the threshold.
+/// Guarantees that every section reads only outputs of earlier stages or of earlier sections
+/// of its own block.
+fn schedule_stages(sections: &SectionGraph, blocks: &[Box<dyn Block>], parallel_threshold_us: f64) -> Schedule {
+    let SectionGraph { graph, order } = sections;
     let mut level = vec![0usize; graph.node_count()];
-    for &n in &order {
+    for &n in order {
         let l =
             graph.neighbors_directed(n, petgraph::Direction::Incoming).map(|p| level[p.index()] + 1).max().unwrap_or(0);
         level[n.index()] = l;
     }
     let n_levels = level.iter().copied().max().map_or(0, |m| m + 1);
     let mut stages: Vec<Vec<ScheduledSection>> = vec![Vec::new(); n_levels];
-    for &n in &order {
+    for &n in order {
         stages[level[n.index()]].push(graph[n]);
     }
     for st in &mut stages {
@@ -357,45 +483,64 @@ pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us
             expensive.len() > 1 && expensive.iter().sum::<f64>() > parallel_threshold_us
         })
         .collect();
+    Schedule { stages, parallel }
+}
 
-    // Master/slave phasing.
-    let slaves = if model.simulation.master_slave {
-        let specs: Vec<String> = model
-            .blocks
-            .iter()
-            .map(|b| format!("{}\n{}", b.tag, serde_yaml::to_string(&b.spec).expect("specs serialize")))
-            .collect();
-        let phase_feeds: Vec<Vec<phasing::Feed>> = feeds
-            .iter()
-            .enumerate()
-            .map(|(bi, per_input)| {
-                per_input
-                    .iter()
-                    .enumerate()
-                    .map(|(ii, f)| {
-                        if f.is_empty() {
-                            phasing::Feed::Constant(ifaces[bi].inputs[ii].default)
-                        } else {
-                            phasing::Feed::Outputs(f.iter().map(|(fb, fo, _)| (*fb, *fo)).collect())
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let ordered: Vec<(NodeIndex, ScheduledSection)> = order.iter().map(|&n| (n, graph[n])).collect();
-        phasing::find_slaves(
-            &blocks,
-            &ifaces,
-            &specs,
-            &phase_feeds,
-            &ordered,
-            model.simulation.step.0,
-            model.engine.cycle_angle(),
-        )
-    } else {
-        vec![None; blocks.len()]
-    };
+/// Stage 5, phasing: the master of every block that repeats another with a whole-step delay
+/// (`phasing.rs`), found from the specs, the feeds and the section order; all `None` when the
+/// model switches master/slave phasing off.
+fn find_slaves(
+    model: &Model,
+    blocks: &[Box<dyn Block>],
+    ifaces: &[Interface],
+    feeds: &Feeds,
+    sections: &SectionGraph,
+) -> Vec<Option<Slave>> {
+    if !model.simulation.master_slave {
+        return vec![None; blocks.len()];
+    }
+    let specs: Vec<String> = model
+        .blocks
+        .iter()
+        .map(|b| format!("{}\n{}", b.tag, serde_yaml::to_string(&b.spec).expect("specs serialize")))
+        .collect();
+    let phase_feeds: Vec<Vec<phasing::Feed>> = feeds
+        .iter()
+        .enumerate()
+        .map(|(bi, per_input)| {
+            per_input
+                .iter()
+                .enumerate()
+                .map(|(ii, f)| {
+                    if f.is_empty() {
+                        phasing::Feed::Constant(ifaces[bi].inputs[ii].default)
+                    } else {
+                        phasing::Feed::Outputs(f.iter().map(|feed| (feed.block, feed.output)).collect())
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let ordered: Vec<(NodeIndex, ScheduledSection)> = sections.order.iter().map(|&n| (n, sections.graph[n])).collect();
+    phasing::find_slaves(
+        blocks,
+        ifaces,
+        &specs,
+        &phase_feeds,
+        &ordered,
+        model.simulation.step.0,
+        model.engine.cycle_angle(),
+    )
+}
 
+/// The friction breakdown: every friction-power output, block by block, named after its block
+/// (or `block.port` for a block with several), in the port's group or else the block's.
+fn friction_entries(
+    model: &Model,
+    blocks: &[Box<dyn Block>],
+    ifaces: &[Interface],
+    wiring: &[BlockWiring],
+) -> Vec<FrictionEntry> {
     let mut friction = Vec::new();
     for (bi, iface) in ifaces.iter().enumerate() {
         let outs = iface.friction_outputs();
@@ -415,26 +560,11 @@ pub fn compile(model: &Model, blocks: Vec<Box<dyn Block>>, parallel_threshold_us
             });
         }
     }
-
-    Ok(Compiled {
-        slaves,
-        friction,
-        names: model.blocks.iter().map(|b| b.name.clone()).collect(),
-        tags: model.blocks.iter().map(|b| b.tag.clone()).collect(),
-        blocks,
-        wiring,
-        signals,
-        n_states,
-        schedule: Schedule { stages, parallel },
-    })
+    friction
 }
 
 /// Describe one algebraic loop, naming every block and port on it.
-fn loop_error(
-    model: &Model,
-    ifaces: &[tribograph_components::block::Interface],
-    graph: &DiGraph<ScheduledSection, (usize, usize, usize, usize)>,
-) -> ModelError {
+fn loop_error(model: &Model, ifaces: &[Interface], graph: &DiGraph<ScheduledSection, SectionEdge>) -> ModelError {
     let scc = tarjan_scc(graph)
         .into_iter()
         .find(|c| c.len() > 1 || graph.contains_edge(c[0], c[0]))
@@ -494,7 +624,7 @@ fn loop_error(
             steps.push(format!("{from} -> {to}"));
         }
     }
-    let mut err = ModelError::new(format!("algebraic loop through blocks {}", blocks.join(", ")))
+    let mut err = ModelError::new(ModelErrorKind::AlgebraicLoop, format!("algebraic loop through blocks {}", blocks.join(", ")))
         .help("break the loop: an output on it must not depend directly on an input on it (use a state, or drop one connection)");
     for s in steps {
         err = err.note(s);

@@ -8,9 +8,128 @@ use miette::{Diagnostic, LabeledSpan, NamedSource, SourceCode};
 
 use super::node::{DeError, Origin, Position, SourceFile};
 
+/// What kind of mistake a [`ModelError`] reports: one kind per cause a user can make, so that
+/// callers and tests can tell errors apart without reading their text.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ModelErrorKind {
+    /// The text is not YAML (syntax, indentation, a hostile document).
+    Yaml,
+    /// A file cannot be read.
+    Io,
+    /// A section or entry is the wrong kind of YAML value (a list where a mapping belongs, ...).
+    Shape,
+    /// A key that is not valid where it is written (top level, assembly file, strip section).
+    UnknownKey,
+    /// A required key is absent (`model:`, `engine:`, an assembly's `blocks:`, ...).
+    MissingKey,
+    /// A block's `type:` names no block type.
+    UnknownBlockType,
+    /// `type:` is not the first key of a block, or is missing.
+    TypeNotFirst,
+    /// A parameter that the block type or section does not have.
+    UnknownParameter,
+    /// A required parameter of a block type or section is not given.
+    MissingParameter,
+    /// A value of the wrong type, unit, dimension or range, or not one of the valid values.
+    InvalidValue,
+    /// A block name that is not valid or is reserved.
+    BlockName,
+    /// Two blocks of one name.
+    DuplicateBlock,
+    /// A `count:` that is not an integer from 1 to 256.
+    Count,
+    /// A library or relative file reference that names no file, or nests too deep.
+    Library,
+    /// A `$name` reference to no parameter, or parameters that refer to each other in a cycle.
+    Parameter,
+    /// An unknown preset, or a malformed `presets:` section.
+    Preset,
+    /// An override (`overrides:`, a preset's entry, `--set`) that is malformed, matches no
+    /// block or parameter, or cannot be set.
+    Override,
+    /// A malformed connection line, or one whose globs or `{i}` pair no blocks.
+    Connection,
+    /// A connection names a block the model does not have.
+    UnknownBlock,
+    /// A connection names a port the block does not have.
+    UnknownPort,
+    /// A connection joins ports of different quantities.
+    QuantityMismatch,
+    /// A required input is not connected.
+    OpenInput,
+    /// An input that takes one connection is connected more than once.
+    FanIn,
+    /// Outputs that depend on themselves within a step.
+    AlgebraicLoop,
+    /// A block rejects its parameters when it is built (an impossible geometry, a value out
+    /// of its range).
+    Build,
+    /// A model edit (a strip step, an oil swap) that cannot be applied to the model.
+    Edit,
+    /// A strip sequence that is not valid (a step name used twice, a step that changes nothing).
+    Strip,
+    /// A measured-data file that cannot be used.
+    MeasuredData,
+    /// A study's settings that the model cannot take (a warm-up without its `oil_thermal`
+    /// block, a design of experiments without parameters).
+    Study,
+    /// The model expands beyond a limit set against runaway input (too many blocks).
+    Limit,
+    /// A bug of a block type, not of the model.
+    Internal,
+}
+
+impl ModelErrorKind {
+    /// The kind's snake-case name (`unknown_port`), as the bad-model tests declare it.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelErrorKind::Yaml => "yaml",
+            ModelErrorKind::Io => "io",
+            ModelErrorKind::Shape => "shape",
+            ModelErrorKind::UnknownKey => "unknown_key",
+            ModelErrorKind::MissingKey => "missing_key",
+            ModelErrorKind::UnknownBlockType => "unknown_block_type",
+            ModelErrorKind::TypeNotFirst => "type_not_first",
+            ModelErrorKind::UnknownParameter => "unknown_parameter",
+            ModelErrorKind::MissingParameter => "missing_parameter",
+            ModelErrorKind::InvalidValue => "invalid_value",
+            ModelErrorKind::BlockName => "block_name",
+            ModelErrorKind::DuplicateBlock => "duplicate_block",
+            ModelErrorKind::Count => "count",
+            ModelErrorKind::Library => "library",
+            ModelErrorKind::Parameter => "parameter",
+            ModelErrorKind::Preset => "preset",
+            ModelErrorKind::Override => "override",
+            ModelErrorKind::Connection => "connection",
+            ModelErrorKind::UnknownBlock => "unknown_block",
+            ModelErrorKind::UnknownPort => "unknown_port",
+            ModelErrorKind::QuantityMismatch => "quantity_mismatch",
+            ModelErrorKind::OpenInput => "open_input",
+            ModelErrorKind::FanIn => "fan_in",
+            ModelErrorKind::AlgebraicLoop => "algebraic_loop",
+            ModelErrorKind::Build => "build",
+            ModelErrorKind::Edit => "edit",
+            ModelErrorKind::Strip => "strip",
+            ModelErrorKind::MeasuredData => "measured_data",
+            ModelErrorKind::Study => "study",
+            ModelErrorKind::Limit => "limit",
+            ModelErrorKind::Internal => "internal",
+        }
+    }
+}
+
+impl fmt::Display for ModelErrorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// A model that cannot be loaded, wired or built.
 #[derive(Debug, Clone)]
 pub struct ModelError {
+    /// What kind of mistake it is (set by every construction site; [`ModelError::kind`]).
+    kind: ModelErrorKind,
     /// What is wrong.
     pub message: String,
     /// The block it concerns (`cyl3/rings`).
@@ -28,9 +147,10 @@ pub struct ModelError {
 }
 
 impl ModelError {
-    /// A new error with a message only.
-    pub fn new(message: impl Into<String>) -> Self {
+    /// A new error of `kind` with a message only.
+    pub fn new(kind: ModelErrorKind, message: impl Into<String>) -> Self {
         ModelError {
+            kind,
             message: message.into(),
             block: None,
             param: None,
@@ -39,6 +159,11 @@ impl ModelError {
             position: None,
             notes: Vec::new(),
         }
+    }
+
+    /// What kind of mistake it is.
+    pub fn kind(&self) -> ModelErrorKind {
+        self.kind
     }
 
     /// Set the block.
@@ -81,9 +206,9 @@ impl ModelError {
         self
     }
 
-    /// From a deserialization error inside block `block`.
+    /// From a deserialization error inside block `block` (of the error's kind).
     pub fn from_de(e: DeError, block: Option<&str>) -> Self {
-        let mut err = ModelError::new(e.message);
+        let mut err = ModelError::new(e.kind, e.message);
         if let Some(b) = block {
             err = err.block(b);
         }

@@ -18,7 +18,7 @@ use include_dir::{include_dir, Dir};
 use tribograph_components::block::{BlockSpec, FrictionGroup, InputKind};
 use tribograph_components::registry;
 
-use super::error::ModelError;
+use super::error::{ModelError, ModelErrorKind};
 use super::node::{from_node, nearest, FileDir, Node, NodeKind, Origin, SourceFile};
 use super::sections::{EngineSpec, OperatingPointSpec, SimulationSpec};
 use super::{Connection, Model, ModelBlock, PortRef};
@@ -142,7 +142,7 @@ impl Loader<'_> {
                 text,
             })),
             Err(e) => {
-                let mut err = ModelError::new(format!("cannot read `{}`: {e}", path.display()))
+                let mut err = ModelError::new(ModelErrorKind::Io, format!("cannot read `{}`: {e}", path.display()))
                     .note(format!("looked at {}", absolute(path).display()));
                 if let Some(o) = origin {
                     err = err.at(o);
@@ -161,8 +161,9 @@ impl Loader<'_> {
                 text: text.to_string(),
             })),
             None => {
-                let mut err = ModelError::new(format!("library file `{}` not found", rel.display()))
-                    .note(format!("looked in the library embedded in the binary: <library>/{}", rel.display()));
+                let mut err =
+                    ModelError::new(ModelErrorKind::Library, format!("library file `{}` not found", rel.display()))
+                        .note(format!("looked in the library embedded in the binary: <library>/{}", rel.display()));
                 if let Some(o) = origin {
                     err = err.at(o);
                 }
@@ -193,7 +194,7 @@ impl Loader<'_> {
                 if p.is_file() {
                     self.read_disk(&p, Some(origin))
                 } else {
-                    Err(ModelError::new(format!("library file `{reference}` not found"))
+                    Err(ModelError::new(ModelErrorKind::Library, format!("library file `{reference}` not found"))
                         .note(format!("looked at {}", absolute(&p).display()))
                         .help("a path relative to the file that names it, or `lib:<path>` for the built-in library")
                         .at(origin))
@@ -218,291 +219,48 @@ impl Loader<'_> {
 
     fn parse(&self, file: &Arc<SourceFile>) -> Result<Node, ModelError> {
         Node::parse(file.clone()).map_err(|(msg, pos)| {
-            ModelError::new(format!("malformed YAML: {msg}")).at_position(pos, Some(file.clone()))
+            ModelError::new(ModelErrorKind::Yaml, format!("malformed YAML: {msg}")).at_position(pos, Some(file.clone()))
         })
     }
 
+    /// Load the model of `file`, in stages (module doc): [`check_root`] (parse) ->
+    /// [`take_parameters`], [`Loader::collect_overrides`] and [`apply_parameter_overrides`] ->
+    /// [`section_nodes`] -> [`Loader::expand_blocks`], [`engine_cylinders`],
+    /// [`Loader::expand_assemblies`] and [`check_block_names`] -> [`Loader::apply_override`] ->
+    /// [`Loader::apply_edits`] -> [`typed_sections`] -> [`block_specs`] -> [`connection_lines`]
+    /// and [`expand_connections`]. Each reports the first mistake it finds, so a model with
+    /// several mistakes reports the one of the earliest stage.
     fn load_root(&self, file: Arc<SourceFile>) -> Result<Model, ModelError> {
         let mut root = self.parse(&file)?;
-        let root_origin = root.origin.clone();
-        let Some(entries) = root.as_map() else {
-            return Err(ModelError::new(format!("a model file is a mapping of sections, found {}", root.kind_name()))
-                .help(format!("top-level keys: {}", TOP_LEVEL_KEYS.join(", ")))
-                .at(&root_origin));
-        };
-        for (key, value) in entries {
-            if !TOP_LEVEL_KEYS.contains(&key.as_str()) {
-                let help = match nearest(key, TOP_LEVEL_KEYS.iter().copied()) {
-                    Some(n) => format!("did you mean `{n}`? top-level keys: {}", TOP_LEVEL_KEYS.join(", ")),
-                    None => format!("top-level keys: {}", TOP_LEVEL_KEYS.join(", ")),
-                };
-                return Err(ModelError::new(format!("unknown top-level key `{key}`")).help(help).at(&value.origin));
-            }
-        }
-        let name = match root.get("model") {
-            Some(n) => n
-                .as_str()
-                .ok_or_else(|| ModelError::new("`model` is the model's name, a text").at(&n.origin))?
-                .to_string(),
-            None => {
-                return Err(ModelError::new("missing `model:` (the model's name)").at(&root_origin));
-            }
-        };
-        let text_of = |key: &str| root.get(key).and_then(|n| n.as_str()).map(str::to_string);
-        let description = text_of("description");
-        let source = text_of("source");
-
-        // Parameters, with `$name` / `parameters.name` overrides applied first.
-        let mut parameters =
-            root.take("parameters").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "parameters"));
-        if parameters.as_map().is_none() {
-            return Err(ModelError::new("`parameters` is a mapping of names to values").at(&parameters.origin));
-        }
+        let header = check_root(&root)?;
+        let mut parameters = take_parameters(&mut root)?;
         let mut overrides = self.collect_overrides(&mut root)?;
-        let mut parameter_overrides = Vec::new();
-        overrides.retain(|ov| match ov.path.strip_prefix('$').or_else(|| ov.path.strip_prefix("parameters.")) {
-            Some(pname) => {
-                parameter_overrides.push((pname.to_string(), ov.value.clone(), ov.origin.clone()));
-                false
-            }
-            None => true,
-        });
-        for (pname, value, origin) in parameter_overrides {
-            if parameters.get(&pname).is_none() {
-                let names: Vec<&str> =
-                    parameters.as_map().map(|m| m.iter().map(|(k, _)| k.as_str()).collect()).unwrap_or_default();
-                let help = match nearest(&pname, names.iter().copied()) {
-                    Some(n) => format!("did you mean `${n}`? parameters: {}", names.join(", ")),
-                    None if names.is_empty() => "the model defines no `parameters`".to_string(),
-                    None => format!("parameters: {}", names.join(", ")),
-                };
-                return Err(ModelError::new(format!("override of unknown parameter `${pname}`"))
-                    .help(help)
-                    .at(&origin));
-            }
-            parameters.set(&pname, value);
-        }
-
-        // Sections.
-        let mut engine_node = root
-            .take("engine")
-            .ok_or_else(|| ModelError::new("missing section `engine` (cylinders, bore, stroke)").at(&root_origin))?;
-        substitute(&mut engine_node, &parameters, 0)?;
-        let mut op_node =
-            root.take("operating_point").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "operating_point"));
-        substitute(&mut op_node, &parameters, 0)?;
-        let mut sim_node =
-            root.take("simulation").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "simulation"));
-        substitute(&mut sim_node, &parameters, 0)?;
-
-        // Blocks and assemblies.
-        let mut blocks: Vec<PendingBlock> = Vec::new();
-        let root_block_names: Vec<String> = root
-            .get("blocks")
-            .and_then(|b| b.as_map())
-            .map(|m| m.iter().map(|(k, _)| k.clone()).collect())
-            .unwrap_or_default();
-        if let Some(blocks_node) = root.take("blocks") {
-            let entries = blocks_node.as_map().ok_or_else(|| {
-                ModelError::new(format!(
-                    "`blocks` is a mapping of block names to blocks, found {}",
-                    blocks_node.kind_name()
-                ))
-                .at(&blocks_node.origin)
-            })?;
-            for (bname, bnode) in entries {
-                check_block_name(bname, &bnode.origin)?;
-                let replacement =
-                    self.options.edits.iter().rev().find_map(|e| e.replace.iter().find(|(n, _)| n == bname));
-                let bnode = replacement.map(|(_, n)| n.clone()).unwrap_or_else(|| bnode.clone());
-                self.expand_block(bname, bnode, &file.dir, &parameters, &mut blocks)?;
-            }
-        }
-        for edit in &self.options.edits {
-            for (name, node) in &edit.replace {
-                if !root_block_names.iter().any(|n| n == name) {
-                    return Err(ModelError::new(format!(
-                        "{}: the model has no block entry `{name}` to replace",
-                        edit.label
-                    ))
-                    .help(format!("block entries: {}", root_block_names.join(", ")))
-                    .at(&node.origin));
-                }
-            }
-        }
-        let cylinders = match engine_node.get("cylinders").map(|n| &n.kind) {
-            Some(NodeKind::Int(n)) if *n >= 1 && *n <= MAX_INSTANCES => *n,
-            _ => {
-                let o = engine_node.get("cylinders").map(|n| n.origin.clone()).unwrap_or(engine_node.origin.clone());
-                return Err(ModelError::new("`engine.cylinders` must be an integer from 1 to 256")
-                    .param("cylinders")
-                    .at(&o));
-            }
-        };
-        let mut connections_raw: Vec<(String, Origin)> = Vec::new();
-        if let Some(asm) = root.take("assemblies") {
-            let entries = asm.as_map().ok_or_else(|| {
-                ModelError::new("`assemblies` is a mapping of instance names to assemblies").at(&asm.origin)
-            })?;
-            for (iname, inode) in entries {
-                check_block_name(iname, &inode.origin)?;
-                self.expand_assembly(
-                    iname,
-                    inode,
-                    &file.dir,
-                    &parameters,
-                    cylinders,
-                    &mut blocks,
-                    &mut connections_raw,
-                )?;
-            }
-        }
-        if blocks.len() > MAX_BLOCKS {
-            return Err(ModelError::new(format!(
-                "the model expands to {} blocks, more than {MAX_BLOCKS}",
-                blocks.len()
-            )));
-        }
-        for (i, b) in blocks.iter().enumerate() {
-            if SECTION_PATHS.contains(&b.name.as_str()) {
-                return Err(
-                    ModelError::new(format!("`{}` is reserved and cannot name a block", b.name)).at(&b.node.origin)
-                );
-            }
-            if let Some(prev) = blocks[..i].iter().find(|p| p.name == b.name) {
-                return Err(ModelError::new(format!("two blocks are named `{}`", b.name))
-                    .note(format!("first defined at {}", prev.node.origin.describe()))
-                    .at(&b.node.origin));
-            }
-        }
-
-        // Overrides: file then command line.
+        apply_parameter_overrides(&mut parameters, &mut overrides)?;
+        let mut sections = section_nodes(&mut root, &parameters)?;
+        let mut blocks = self.expand_blocks(&mut root, &file.dir, &parameters)?;
+        let cylinders = engine_cylinders(&sections.engine)?;
+        let assembly_connections = self.expand_assemblies(&mut root, &file.dir, &parameters, cylinders, &mut blocks)?;
+        check_block_names(&blocks)?;
         for ov in &overrides {
-            self.apply_override(ov, &mut blocks, &mut engine_node, &mut op_node, &mut sim_node)?;
+            self.apply_override(ov, &mut blocks, &mut sections)?;
         }
-
-        // Edits: strip-test steps and the like, in order.
-        let mut removed: Vec<Removal> = Vec::new();
-        let mut edit_connections: Vec<(String, Origin)> = Vec::new();
-        for edit in &self.options.edits {
-            for (pattern, origin) in &edit.remove {
-                let before = blocks.len();
-                let mut gone = Vec::new();
-                blocks.retain(|b| {
-                    let hit = glob_match(pattern, &b.name);
-                    if hit {
-                        gone.push(b.name.clone());
-                    }
-                    !hit
-                });
-                if blocks.len() == before {
-                    let names: Vec<&str> = blocks.iter().map(|b| b.name.as_str()).collect();
-                    let help = match nearest(pattern, names.iter().copied()) {
-                        Some(n) => format!("did you mean `{n}`? blocks left: {}", abbreviate(&names)),
-                        None => format!("blocks left: {}", abbreviate(&names)),
-                    };
-                    return Err(ModelError::new(format!("{}: `{pattern}` matches no block to remove", edit.label))
-                        .help(help)
-                        .at(origin));
-                }
-                removed.extend(gone.into_iter().map(|name| Removal {
-                    name,
-                    label: edit.label.clone(),
-                    origin: origin.clone(),
-                }));
-            }
-            for (name, node) in &edit.add {
-                check_block_name(name, &node.origin)?;
-                let first_new = blocks.len();
-                self.expand_block(name, node.clone(), &file.dir, &parameters, &mut blocks)?;
-                for b in &blocks[first_new..] {
-                    if blocks[..first_new].iter().any(|p| p.name == b.name) {
-                        return Err(ModelError::new(format!(
-                            "{}: adds a block `{}`, but the model already has one",
-                            edit.label, b.name
-                        ))
-                        .help("remove it first, or choose another name")
-                        .at(&node.origin));
-                    }
-                }
-                removed.retain(|r| !blocks[first_new..].iter().any(|b| b.name == r.name));
-            }
-            edit_connections.extend(edit.connections.iter().cloned());
-            for (path, value, origin) in &edit.set {
-                let ov = Override { path: path.clone(), value: value.clone(), origin: origin.clone() };
-                self.apply_override(&ov, &mut blocks, &mut engine_node, &mut op_node, &mut sim_node)?;
-            }
-        }
-
-        // Typed sections.
-        let engine: EngineSpec = from_node(&engine_node).map_err(|e| ModelError::from_de(e, None).block("engine"))?;
-        validate_engine(&engine, &engine_node)?;
-        let operating_point: OperatingPointSpec =
-            from_node(&op_node).map_err(|e| ModelError::from_de(e, None).block("operating_point"))?;
-        let simulation: SimulationSpec =
-            from_node(&sim_node).map_err(|e| ModelError::from_de(e, None).block("simulation"))?;
-        validate_simulation(&simulation, &sim_node)?;
-
-        // Block specs.
-        let mut model_blocks = Vec::with_capacity(blocks.len());
-        for b in blocks {
-            let spec = deserialize_block(&b.name, &b.node)?;
-            let tag = b.node.get("type").and_then(|n| n.as_str()).unwrap_or_default().to_string();
-            model_blocks.push(ModelBlock { name: b.name, tag, group: b.group, spec, node: b.node, dir: b.dir });
-        }
-
-        // Connections.
-        if let Some(conns) = root.take("connections") {
-            let NodeKind::Seq(items) = &conns.kind else {
-                return Err(
-                    ModelError::new("`connections` is a list of `from.port -> to.port` lines").at(&conns.origin)
-                );
-            };
-            for item in items {
-                let text = item.as_str().ok_or_else(|| {
-                    ModelError::new(format!(
-                        "a connection is a text `block.port -> block.port`, found {}",
-                        item.kind_name()
-                    ))
-                    .at(&item.origin)
-                })?;
-                connections_raw.push((text.to_string(), item.origin.clone()));
-            }
-        }
-        connections_raw.extend(edit_connections);
-        // Lines are expanded against every block the model had, so a line of the file whose
-        // blocks a strip step removed expands and is then dropped, not reported as unknown.
-        let mut names: Vec<&str> = model_blocks.iter().map(|b| b.name.as_str()).collect();
-        names.extend(removed.iter().map(|r| r.name.as_str()));
-        // Whether block `name`'s type declares an output port `port` (`main_load[3]` counts as
-        // `main_load`), from the static port tables of the registry.
-        let has_output = |name: &str, port: &str| {
-            let base = port.split('[').next().unwrap_or(port);
-            model_blocks
-                .iter()
-                .find(|b| b.name == name)
-                .and_then(|b| registry::block_type(&b.tag))
-                .is_none_or(|t| t.ports.outputs.iter().any(|d| d.name == base))
-        };
-        let mut connections = Vec::new();
-        for (text, origin) in &connections_raw {
-            expand_connection(text, origin, &names, &has_output, &mut connections)?;
-        }
-        if !removed.is_empty() {
-            connections = drop_removed(connections, &removed, &model_blocks)?;
-        }
-
+        let edited = self.apply_edits(&mut blocks, &mut sections, &file.dir, &parameters)?;
+        let typed = typed_sections(&sections)?;
+        let model_blocks = block_specs(blocks)?;
+        let mut lines = assembly_connections;
+        lines.extend(connection_lines(&mut root)?);
+        lines.extend(edited.connections);
+        let connections = expand_connections(&lines, &edited.removed, &model_blocks)?;
         let data_dir = file.dir.clone();
         let library_dir = self.options.library_dir.clone();
-        let strip = root.take("strip");
         Ok(Model {
-            name,
-            strip,
-            description,
-            source,
-            engine,
-            operating_point,
-            simulation,
+            name: header.name,
+            strip: root.take("strip"),
+            description: header.description,
+            source: header.source,
+            engine: typed.engine,
+            operating_point: typed.operating_point,
+            simulation: typed.simulation,
             blocks: model_blocks,
             connections,
             root_file: file,
@@ -513,13 +271,127 @@ impl Loader<'_> {
         })
     }
 
+    /// Stage blocks: every entry of `blocks:` (each replaced by the last edit that replaces
+    /// it) expanded by [`Loader::expand_block`] (library `from:`, `count:`, `$name`
+    /// parameters), in file order. Guarantees valid entry names and that every replacement of
+    /// the edits names an entry of the file.
+    fn expand_blocks(
+        &self,
+        root: &mut Node,
+        dir: &FileDir,
+        parameters: &Node,
+    ) -> Result<Vec<PendingBlock>, ModelError> {
+        let mut blocks: Vec<PendingBlock> = Vec::new();
+        let root_block_names: Vec<String> = root
+            .get("blocks")
+            .and_then(|b| b.as_map())
+            .map(|m| m.iter().map(|(k, _)| k.clone()).collect())
+            .unwrap_or_default();
+        if let Some(blocks_node) = root.take("blocks") {
+            let entries = blocks_node.as_map().ok_or_else(|| {
+                ModelError::new(
+                    ModelErrorKind::Shape,
+                    format!("`blocks` is a mapping of block names to blocks, found {}", blocks_node.kind_name()),
+                )
+                .at(&blocks_node.origin)
+            })?;
+            for (bname, bnode) in entries {
+                check_block_name(bname, &bnode.origin)?;
+                let replacement =
+                    self.options.edits.iter().rev().find_map(|e| e.replace.iter().find(|(n, _)| n == bname));
+                let bnode = replacement.map(|(_, n)| n.clone()).unwrap_or_else(|| bnode.clone());
+                self.expand_block(bname, bnode, dir, parameters, &mut blocks)?;
+            }
+        }
+        for edit in &self.options.edits {
+            for (name, node) in &edit.replace {
+                if !root_block_names.iter().any(|n| n == name) {
+                    return Err(ModelError::new(
+                        ModelErrorKind::Edit,
+                        format!("{}: the model has no block entry `{name}` to replace", edit.label),
+                    )
+                    .help(format!("block entries: {}", root_block_names.join(", ")))
+                    .at(&node.origin));
+                }
+            }
+        }
+        Ok(blocks)
+    }
+
+    /// Stage assemblies: every instance of `assemblies:` expanded by
+    /// [`Loader::expand_assembly`] after the blocks, `count` instances each (default: one per
+    /// cylinder). Returns the instances' connection lines, their block names prefixed.
+    fn expand_assemblies(
+        &self,
+        root: &mut Node,
+        dir: &FileDir,
+        parameters: &Node,
+        cylinders: i64,
+        blocks: &mut Vec<PendingBlock>,
+    ) -> Result<Vec<(String, Origin)>, ModelError> {
+        let mut connections = Vec::new();
+        if let Some(asm) = root.take("assemblies") {
+            let entries = asm.as_map().ok_or_else(|| {
+                ModelError::new(ModelErrorKind::Shape, "`assemblies` is a mapping of instance names to assemblies")
+                    .at(&asm.origin)
+            })?;
+            for (iname, inode) in entries {
+                check_block_name(iname, &inode.origin)?;
+                self.expand_assembly(iname, inode, dir, parameters, cylinders, blocks, &mut connections)?;
+            }
+        }
+        Ok(connections)
+    }
+
+    /// Stage edits: the study's edits in order, each removing blocks (globs), adding blocks
+    /// (expanded like those of `blocks:`), adding connection lines and setting parameters.
+    /// Guarantees that every removal removed something and no addition duplicates a name; the
+    /// blocks that are still removed and the edits' lines are for [`expand_connections`].
+    fn apply_edits(
+        &self,
+        blocks: &mut Vec<PendingBlock>,
+        sections: &mut SectionNodes,
+        dir: &FileDir,
+        parameters: &Node,
+    ) -> Result<Edited, ModelError> {
+        let mut edited = Edited { removed: Vec::new(), connections: Vec::new() };
+        for edit in &self.options.edits {
+            for (pattern, origin) in &edit.remove {
+                remove_blocks(edit, pattern, origin, blocks, &mut edited.removed)?;
+            }
+            for (name, node) in &edit.add {
+                check_block_name(name, &node.origin)?;
+                let first_new = blocks.len();
+                self.expand_block(name, node.clone(), dir, parameters, blocks)?;
+                for b in &blocks[first_new..] {
+                    if blocks[..first_new].iter().any(|p| p.name == b.name) {
+                        return Err(ModelError::new(
+                            ModelErrorKind::Edit,
+                            format!("{}: adds a block `{}`, but the model already has one", edit.label, b.name),
+                        )
+                        .help("remove it first, or choose another name")
+                        .at(&node.origin));
+                    }
+                }
+                edited.removed.retain(|r| !blocks[first_new..].iter().any(|b| b.name == r.name));
+            }
+            edited.connections.extend(edit.connections.iter().cloned());
+            for (path, value, origin) in &edit.set {
+                let ov = Override { path: path.clone(), value: value.clone(), origin: origin.clone() };
+                self.apply_override(&ov, blocks, sections)?;
+            }
+        }
+        Ok(edited)
+    }
+
     /// Overrides of the file's `overrides:` section, of the selected preset and of `--set`, in
     /// that order.
     fn collect_overrides(&self, root: &mut Node) -> Result<Vec<Override>, ModelError> {
         let mut out = Vec::new();
         if let Some(ov) = root.take("overrides") {
             let entries = ov.as_map().ok_or_else(|| {
-                ModelError::new("`overrides` is a mapping of `block.parameter: value`").at(&ov.origin)
+                ModelError::new(ModelErrorKind::Shape, "`overrides` is a mapping of `block.parameter: value`")
+                    .at(&ov.origin)
             })?;
             for (path, value) in entries {
                 out.push(Override { path: path.clone(), value: value.clone(), origin: value.origin.clone() });
@@ -536,11 +408,15 @@ impl Loader<'_> {
         for arg in &self.options.overrides {
             let origin = Origin::CommandLine(arg.clone());
             let Some((path, value)) = arg.split_once('=') else {
-                return Err(ModelError::new(format!("`--set {arg}` is not of the form PATH=VALUE"))
-                    .help("e.g. --set 'main*.friction_coefficient=0.002'"));
+                return Err(ModelError::new(
+                    ModelErrorKind::Override,
+                    format!("`--set {arg}` is not of the form PATH=VALUE"),
+                )
+                .help("e.g. --set 'main*.friction_coefficient=0.002'"));
             };
-            let value = Node::parse_value(value, origin.clone())
-                .map_err(|e| ModelError::new(format!("`--set {arg}`: the value is not valid YAML: {e}")))?;
+            let value = Node::parse_value(value, origin.clone()).map_err(|e| {
+                ModelError::new(ModelErrorKind::Override, format!("`--set {arg}`: the value is not valid YAML: {e}"))
+            })?;
             out.push(Override { path: path.trim().to_string(), value, origin });
         }
         Ok(out)
@@ -561,7 +437,7 @@ impl Loader<'_> {
             Some(c) => match c.kind {
                 NodeKind::Int(n) if (1..=MAX_INSTANCES).contains(&n) => Some(n),
                 _ => {
-                    return Err(ModelError::new("`count` must be an integer from 1 to 256")
+                    return Err(ModelError::new(ModelErrorKind::Count, "`count` must be an integer from 1 to 256")
                         .block(name)
                         .param("count")
                         .at(&c.origin))
@@ -589,22 +465,25 @@ impl Loader<'_> {
     /// Merge a `from:` library block under the entry's own keys (recursively).
     fn resolve_from(&self, mut node: Node, dir: &FileDir, depth: usize) -> Result<(Node, FileDir), ModelError> {
         if node.as_map().is_none() {
-            return Err(ModelError::new(format!(
-                "a block is a mapping with `type:` first, found {}",
-                node.kind_name()
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Shape,
+                format!("a block is a mapping with `type:` first, found {}", node.kind_name()),
+            )
             .at(&node.origin));
         }
         let Some(reference) = node.take("from") else {
             return Ok((node, dir.clone()));
         };
         if depth >= MAX_FROM_DEPTH {
-            return Err(ModelError::new(format!("`from:` references nest deeper than {MAX_FROM_DEPTH} (a cycle?)"))
-                .at(&reference.origin));
+            return Err(ModelError::new(
+                ModelErrorKind::Library,
+                format!("`from:` references nest deeper than {MAX_FROM_DEPTH} (a cycle?)"),
+            )
+            .at(&reference.origin));
         }
-        let rtext = reference
-            .as_str()
-            .ok_or_else(|| ModelError::new("`from` is a path to a library file").at(&reference.origin))?;
+        let rtext = reference.as_str().ok_or_else(|| {
+            ModelError::new(ModelErrorKind::Library, "`from` is a path to a library file").at(&reference.origin)
+        })?;
         let file = self.read_ref(rtext, dir, &reference.origin)?;
         let base = self.parse(&file)?;
         let (mut base, base_dir) = self.resolve_from(base, &file.dir, depth + 1)?;
@@ -637,22 +516,22 @@ impl Loader<'_> {
             Some(c) => match c.kind {
                 NodeKind::Int(n) if (1..=MAX_INSTANCES).contains(&n) => n,
                 _ => {
-                    return Err(ModelError::new("`count` must be an integer from 1 to 256")
+                    return Err(ModelError::new(ModelErrorKind::Count, "`count` must be an integer from 1 to 256")
                         .block(instance)
                         .at(&c.origin))
                 }
             },
         };
         if let Some(reference) = node.take("from") {
-            let rtext = reference
-                .as_str()
-                .ok_or_else(|| ModelError::new("`from` is a path to an assembly file").at(&reference.origin))?;
+            let rtext = reference.as_str().ok_or_else(|| {
+                ModelError::new(ModelErrorKind::Library, "`from` is a path to an assembly file").at(&reference.origin)
+            })?;
             let file = self.read_ref(rtext, dir, &reference.origin)?;
             let base = self.parse(&file)?;
             asm_dir = file.dir.clone();
             for key in ["blocks", "connections"] {
                 if node.get(key).is_some() {
-                    return Err(ModelError::new(format!(
+                    return Err(ModelError::new(ModelErrorKind::UnknownKey, format!(
                         "an assembly instance with `from:` takes its `{key}` from the file; change them with `overrides`"
                     ))
                     .at(&node.get(key).unwrap().origin));
@@ -661,20 +540,25 @@ impl Loader<'_> {
             if let Some(m) = base.as_map() {
                 for (k, v) in m {
                     if !["assembly", "description", "source", "blocks", "connections"].contains(&k.as_str()) {
-                        return Err(ModelError::new(format!("unknown key `{k}` in an assembly file"))
-                            .help("an assembly file has `assembly`, `description`, `source`, `blocks`, `connections`")
-                            .at(&v.origin));
+                        return Err(ModelError::new(
+                            ModelErrorKind::UnknownKey,
+                            format!("unknown key `{k}` in an assembly file"),
+                        )
+                        .help("an assembly file has `assembly`, `description`, `source`, `blocks`, `connections`")
+                        .at(&v.origin));
                     }
                 }
             }
             node = base;
         }
-        let blocks_node = node
-            .get("blocks")
-            .ok_or_else(|| ModelError::new(format!("assembly `{instance}` has no `blocks`")).at(&node.origin))?;
-        let entries = blocks_node
-            .as_map()
-            .ok_or_else(|| ModelError::new("`blocks` is a mapping of block names to blocks").at(&blocks_node.origin))?;
+        let blocks_node = node.get("blocks").ok_or_else(|| {
+            ModelError::new(ModelErrorKind::MissingKey, format!("assembly `{instance}` has no `blocks`"))
+                .at(&node.origin)
+        })?;
+        let entries = blocks_node.as_map().ok_or_else(|| {
+            ModelError::new(ModelErrorKind::Shape, "`blocks` is a mapping of block names to blocks")
+                .at(&blocks_node.origin)
+        })?;
         let local_names: Vec<&str> = entries.iter().map(|(k, _)| k.as_str()).collect();
         for i in 1..=count {
             for (bname, bnode) in entries {
@@ -684,21 +568,25 @@ impl Loader<'_> {
             }
             if let Some(conns) = node.get("connections") {
                 let NodeKind::Seq(items) = &conns.kind else {
-                    return Err(
-                        ModelError::new("`connections` is a list of `from.port -> to.port` lines").at(&conns.origin)
-                    );
+                    return Err(ModelError::new(
+                        ModelErrorKind::Shape,
+                        "`connections` is a list of `from.port -> to.port` lines",
+                    )
+                    .at(&conns.origin));
                 };
                 for item in items {
                     let text = item.as_str().ok_or_else(|| {
-                        ModelError::new("a connection is a text `block.port -> block.port`").at(&item.origin)
+                        ModelError::new(ModelErrorKind::Shape, "a connection is a text `block.port -> block.port`")
+                            .at(&item.origin)
                     })?;
                     let (from, to) = split_connection(text, &item.origin)?;
                     let prefix = |end: &str| -> Result<String, ModelError> {
                         let (b, p) = split_endpoint(end, &item.origin)?;
                         if !local_names.contains(&b) {
-                            return Err(ModelError::new(format!(
-                                "assembly connection names `{b}`, which is not a block of the assembly"
-                            ))
+                            return Err(ModelError::new(
+                                ModelErrorKind::UnknownBlock,
+                                format!("assembly connection names `{b}`, which is not a block of the assembly"),
+                            )
                             .help(format!("blocks of the assembly: {}", local_names.join(", ")))
                             .at(&item.origin));
                         }
@@ -715,23 +603,24 @@ impl Loader<'_> {
         &self,
         ov: &Override,
         blocks: &mut [PendingBlock],
-        engine: &mut Node,
-        op: &mut Node,
-        sim: &mut Node,
+        sections: &mut SectionNodes,
     ) -> Result<(), ModelError> {
         let (head, rest) = match ov.path.split_once('.') {
             Some((h, r)) => (h, r),
             None => {
-                return Err(ModelError::new(format!("override path `{}` names no parameter", ov.path))
-                    .help("a path is `block.parameter` (globs allowed: `main*.clearance`) or `operating_point.speed`")
-                    .at(&ov.origin))
+                return Err(ModelError::new(
+                    ModelErrorKind::Override,
+                    format!("override path `{}` names no parameter", ov.path),
+                )
+                .help("a path is `block.parameter` (globs allowed: `main*.clearance`) or `operating_point.speed`")
+                .at(&ov.origin))
             }
         };
         let segs: Vec<&str> = rest.split('.').collect();
         let section = match head {
-            "engine" => Some(engine),
-            "operating_point" => Some(op),
-            "simulation" => Some(sim),
+            "engine" => Some(&mut sections.engine),
+            "operating_point" => Some(&mut sections.operating_point),
+            "simulation" => Some(&mut sections.simulation),
             _ => None,
         };
         if let Some(node) = section {
@@ -745,7 +634,9 @@ impl Loader<'_> {
                 continue;
             }
             if segs[0] == "type" {
-                return Err(ModelError::new("the type of a block cannot be overridden").block(&b.name).at(&ov.origin));
+                return Err(ModelError::new(ModelErrorKind::Override, "the type of a block cannot be overridden")
+                    .block(&b.name)
+                    .at(&ov.origin));
             }
             set_path(&mut b.node, &segs, ov.value.clone(), &ov.origin).map_err(|e| e.block(&b.name))?;
         }
@@ -755,10 +646,293 @@ impl Loader<'_> {
                 Some(n) => format!("did you mean `{n}`? blocks: {}", abbreviate(&names)),
                 None => format!("blocks: {}", abbreviate(&names)),
             };
-            return Err(ModelError::new(format!("override `{}` matches no block", ov.path)).help(help).at(&ov.origin));
+            return Err(ModelError::new(ModelErrorKind::Override, format!("override `{}` matches no block", ov.path))
+                .help(help)
+                .at(&ov.origin));
         }
         Ok(())
     }
+}
+
+/// What the root of a model file says about the model.
+struct Header {
+    name: String,
+    description: Option<String>,
+    source: Option<String>,
+}
+
+/// Stage parse: the root of the file is a mapping of known top-level keys with the model's
+/// name. Guarantees to the next stages that every top-level key is one of [`TOP_LEVEL_KEYS`].
+fn check_root(root: &Node) -> Result<Header, ModelError> {
+    let root_origin = &root.origin;
+    let Some(entries) = root.as_map() else {
+        return Err(ModelError::new(
+            ModelErrorKind::Shape,
+            format!("a model file is a mapping of sections, found {}", root.kind_name()),
+        )
+        .help(format!("top-level keys: {}", TOP_LEVEL_KEYS.join(", ")))
+        .at(root_origin));
+    };
+    for (key, value) in entries {
+        if !TOP_LEVEL_KEYS.contains(&key.as_str()) {
+            let help = match nearest(key, TOP_LEVEL_KEYS.iter().copied()) {
+                Some(n) => format!("did you mean `{n}`? top-level keys: {}", TOP_LEVEL_KEYS.join(", ")),
+                None => format!("top-level keys: {}", TOP_LEVEL_KEYS.join(", ")),
+            };
+            return Err(ModelError::new(ModelErrorKind::UnknownKey, format!("unknown top-level key `{key}`"))
+                .help(help)
+                .at(&value.origin));
+        }
+    }
+    let name = match root.get("model") {
+        Some(n) => n
+            .as_str()
+            .ok_or_else(|| ModelError::new(ModelErrorKind::Shape, "`model` is the model's name, a text").at(&n.origin))?
+            .to_string(),
+        None => {
+            return Err(
+                ModelError::new(ModelErrorKind::MissingKey, "missing `model:` (the model's name)").at(root_origin)
+            );
+        }
+    };
+    let text_of = |key: &str| root.get(key).and_then(|n| n.as_str()).map(str::to_string);
+    Ok(Header { name, description: text_of("description"), source: text_of("source") })
+}
+
+/// Stage parameters: the `parameters:` mapping (empty if absent), taken out of the root.
+fn take_parameters(root: &mut Node) -> Result<Node, ModelError> {
+    let parameters = root.take("parameters").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "parameters"));
+    if parameters.as_map().is_none() {
+        return Err(ModelError::new(ModelErrorKind::Shape, "`parameters` is a mapping of names to values")
+            .at(&parameters.origin));
+    }
+    Ok(parameters)
+}
+
+/// Stage parameter overrides: the overrides of `$name` (or `parameters.name`) are taken out of
+/// `overrides` and applied to `parameters`, in order, before anything refers to them.
+/// Guarantees that each names a defined parameter; the other overrides stay, in order.
+fn apply_parameter_overrides(parameters: &mut Node, overrides: &mut Vec<Override>) -> Result<(), ModelError> {
+    let mut parameter_overrides = Vec::new();
+    overrides.retain(|ov| match ov.path.strip_prefix('$').or_else(|| ov.path.strip_prefix("parameters.")) {
+        Some(pname) => {
+            parameter_overrides.push((pname.to_string(), ov.value.clone(), ov.origin.clone()));
+            false
+        }
+        None => true,
+    });
+    for (pname, value, origin) in parameter_overrides {
+        if parameters.get(&pname).is_none() {
+            let names: Vec<&str> =
+                parameters.as_map().map(|m| m.iter().map(|(k, _)| k.as_str()).collect()).unwrap_or_default();
+            let help = match nearest(&pname, names.iter().copied()) {
+                Some(n) => format!("did you mean `${n}`? parameters: {}", names.join(", ")),
+                None if names.is_empty() => "the model defines no `parameters`".to_string(),
+                None => format!("parameters: {}", names.join(", ")),
+            };
+            return Err(ModelError::new(ModelErrorKind::Override, format!("override of unknown parameter `${pname}`"))
+                .help(help)
+                .at(&origin));
+        }
+        parameters.set(&pname, value);
+    }
+    Ok(())
+}
+
+/// The untyped sections, which overrides and edits may still change.
+struct SectionNodes {
+    engine: Node,
+    operating_point: Node,
+    simulation: Node,
+}
+
+/// Stage sections: `engine` (required), `operating_point` and `simulation` (empty if absent)
+/// taken out of the root, their `$name` parameters substituted.
+fn section_nodes(root: &mut Node, parameters: &Node) -> Result<SectionNodes, ModelError> {
+    let root_origin = root.origin.clone();
+    let mut engine = root.take("engine").ok_or_else(|| {
+        ModelError::new(ModelErrorKind::MissingKey, "missing section `engine` (cylinders, bore, stroke)")
+            .at(&root_origin)
+    })?;
+    substitute(&mut engine, parameters, 0)?;
+    let mut operating_point =
+        root.take("operating_point").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "operating_point"));
+    substitute(&mut operating_point, parameters, 0)?;
+    let mut simulation =
+        root.take("simulation").unwrap_or_else(|| Node::generated(NodeKind::Map(vec![]), "simulation"));
+    substitute(&mut simulation, parameters, 0)?;
+    Ok(SectionNodes { engine, operating_point, simulation })
+}
+
+/// `engine.cylinders`, the default instance count of assemblies: an integer from 1 to 256.
+fn engine_cylinders(engine: &Node) -> Result<i64, ModelError> {
+    match engine.get("cylinders").map(|n| &n.kind) {
+        Some(NodeKind::Int(n)) if *n >= 1 && *n <= MAX_INSTANCES => Ok(*n),
+        _ => {
+            let o = engine.get("cylinders").map(|n| n.origin.clone()).unwrap_or(engine.origin.clone());
+            Err(ModelError::new(ModelErrorKind::InvalidValue, "`engine.cylinders` must be an integer from 1 to 256")
+                .param("cylinders")
+                .at(&o))
+        }
+    }
+}
+
+/// Stage names: the expanded model has at most [`MAX_BLOCKS`] blocks, none named after a
+/// section, no two of one name.
+fn check_block_names(blocks: &[PendingBlock]) -> Result<(), ModelError> {
+    if blocks.len() > MAX_BLOCKS {
+        return Err(ModelError::new(
+            ModelErrorKind::Limit,
+            format!("the model expands to {} blocks, more than {MAX_BLOCKS}", blocks.len()),
+        ));
+    }
+    for (i, b) in blocks.iter().enumerate() {
+        if SECTION_PATHS.contains(&b.name.as_str()) {
+            return Err(ModelError::new(
+                ModelErrorKind::BlockName,
+                format!("`{}` is reserved and cannot name a block", b.name),
+            )
+            .at(&b.node.origin));
+        }
+        if let Some(prev) = blocks[..i].iter().find(|p| p.name == b.name) {
+            return Err(ModelError::new(ModelErrorKind::DuplicateBlock, format!("two blocks are named `{}`", b.name))
+                .note(format!("first defined at {}", prev.node.origin.describe()))
+                .at(&b.node.origin));
+        }
+    }
+    Ok(())
+}
+
+/// What the edits leave for the connections: the blocks they removed (and did not add back)
+/// and the connection lines they add.
+struct Edited {
+    removed: Vec<Removal>,
+    connections: Vec<(String, Origin)>,
+}
+
+/// Remove the blocks matching `pattern` for `edit`, recording them in `removed`.
+fn remove_blocks(
+    edit: &ModelEdit,
+    pattern: &str,
+    origin: &Origin,
+    blocks: &mut Vec<PendingBlock>,
+    removed: &mut Vec<Removal>,
+) -> Result<(), ModelError> {
+    let before = blocks.len();
+    let mut gone = Vec::new();
+    blocks.retain(|b| {
+        let hit = glob_match(pattern, &b.name);
+        if hit {
+            gone.push(b.name.clone());
+        }
+        !hit
+    });
+    if blocks.len() == before {
+        let names: Vec<&str> = blocks.iter().map(|b| b.name.as_str()).collect();
+        let help = match nearest(pattern, names.iter().copied()) {
+            Some(n) => format!("did you mean `{n}`? blocks left: {}", abbreviate(&names)),
+            None => format!("blocks left: {}", abbreviate(&names)),
+        };
+        return Err(ModelError::new(
+            ModelErrorKind::Edit,
+            format!("{}: `{pattern}` matches no block to remove", edit.label),
+        )
+        .help(help)
+        .at(origin));
+    }
+    removed.extend(gone.into_iter().map(|name| Removal { name, label: edit.label.clone(), origin: origin.clone() }));
+    Ok(())
+}
+
+/// The typed sections.
+struct Sections {
+    engine: EngineSpec,
+    operating_point: OperatingPointSpec,
+    simulation: SimulationSpec,
+}
+
+/// Stage typed sections: `engine`, `operating_point` and `simulation` deserialized (units
+/// into SI) and checked: a positive bore and stroke, 2 or 4 strokes, a step that divides the
+/// cycle, a tolerance in (0, 1), `2 <= min_cycles <= max_cycles`.
+fn typed_sections(nodes: &SectionNodes) -> Result<Sections, ModelError> {
+    let engine: EngineSpec = from_node(&nodes.engine).map_err(|e| ModelError::from_de(e, None).block("engine"))?;
+    validate_engine(&engine, &nodes.engine)?;
+    let operating_point: OperatingPointSpec =
+        from_node(&nodes.operating_point).map_err(|e| ModelError::from_de(e, None).block("operating_point"))?;
+    let simulation: SimulationSpec =
+        from_node(&nodes.simulation).map_err(|e| ModelError::from_de(e, None).block("simulation"))?;
+    validate_simulation(&simulation, &nodes.simulation)?;
+    Ok(Sections { engine, operating_point, simulation })
+}
+
+/// Stage block specs: every block deserialized into its typed spec (typetag on `type:`), in
+/// order. Guarantees known types, known and complete parameters, valid values and units.
+fn block_specs(blocks: Vec<PendingBlock>) -> Result<Vec<ModelBlock>, ModelError> {
+    let mut model_blocks = Vec::with_capacity(blocks.len());
+    for b in blocks {
+        let spec = deserialize_block(&b.name, &b.node)?;
+        let tag = b.node.get("type").and_then(|n| n.as_str()).unwrap_or_default().to_string();
+        model_blocks.push(ModelBlock { name: b.name, tag, group: b.group, spec, node: b.node, dir: b.dir });
+    }
+    Ok(model_blocks)
+}
+
+/// Stage connection lines: the texts of the file's `connections:` list, in order.
+fn connection_lines(root: &mut Node) -> Result<Vec<(String, Origin)>, ModelError> {
+    let mut lines = Vec::new();
+    if let Some(conns) = root.take("connections") {
+        let NodeKind::Seq(items) = &conns.kind else {
+            return Err(ModelError::new(
+                ModelErrorKind::Shape,
+                "`connections` is a list of `from.port -> to.port` lines",
+            )
+            .at(&conns.origin));
+        };
+        for item in items {
+            let text = item.as_str().ok_or_else(|| {
+                ModelError::new(
+                    ModelErrorKind::Shape,
+                    format!("a connection is a text `block.port -> block.port`, found {}", item.kind_name()),
+                )
+                .at(&item.origin)
+            })?;
+            lines.push((text.to_string(), item.origin.clone()));
+        }
+    }
+    Ok(lines)
+}
+
+/// Stage connections: every line (assemblies', the file's, the edits', in that order)
+/// expanded into explicit port-to-port connections by [`expand_connection`], then those of
+/// removed blocks dropped by [`drop_removed`]. Lines are expanded against every block the
+/// model had, so a line of the file whose blocks a strip step removed expands and is then
+/// dropped, not reported as unknown. Guarantees that every connection names existing blocks;
+/// their ports are the graph's to check.
+fn expand_connections(
+    lines: &[(String, Origin)],
+    removed: &[Removal],
+    model_blocks: &[ModelBlock],
+) -> Result<Vec<Connection>, ModelError> {
+    let mut names: Vec<&str> = model_blocks.iter().map(|b| b.name.as_str()).collect();
+    names.extend(removed.iter().map(|r| r.name.as_str()));
+    // Whether block `name`'s type declares an output port `port` (`main_load[3]` counts as
+    // `main_load`), from the static port tables of the registry.
+    let has_output = |name: &str, port: &str| {
+        let base = port.split('[').next().unwrap_or(port);
+        model_blocks
+            .iter()
+            .find(|b| b.name == name)
+            .and_then(|b| registry::block_type(&b.tag))
+            .is_none_or(|t| t.ports.outputs.iter().any(|d| d.name == base))
+    };
+    let mut connections = Vec::new();
+    for (text, origin) in lines {
+        expand_connection(text, origin, &names, &has_output, &mut connections)?;
+    }
+    if !removed.is_empty() {
+        connections = drop_removed(connections, removed, model_blocks)?;
+    }
+    Ok(connections)
 }
 
 struct Override {
@@ -795,10 +969,13 @@ fn drop_removed(
             .and_then(|t| t.ports.inputs.iter().find(|p| p.name == base))
             .is_some_and(|p| p.kind == InputKind::Required);
         if required {
-            return Err(ModelError::new(format!(
-                "{}: removes `{}`, which `{}` still needs: its input `{}` is connected from `{}`",
-                r.label, r.name, c.to.block, c.to.port, c.from
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Edit,
+                format!(
+                    "{}: removes `{}`, which `{}` still needs: its input `{}` is connected from `{}`",
+                    r.label, r.name, c.to.block, c.to.port, c.from
+                ),
+            )
             .block(&c.to.block)
             .help(format!(
                 "remove `{}` in the same step as well, or add a replacement connected to `{}`",
@@ -813,16 +990,22 @@ fn drop_removed(
 /// Check the shape of a `presets:` section: preset name -> mapping of `path: value` overrides.
 fn check_presets(presets: &Node) -> Result<(), ModelError> {
     let entries = presets.as_map().ok_or_else(|| {
-        ModelError::new(format!("`presets` is a mapping of preset names to overrides, found {}", presets.kind_name()))
-            .help("e.g. `presets: { fast: { main*.fidelity: qss } }`")
-            .at(&presets.origin)
+        ModelError::new(
+            ModelErrorKind::Preset,
+            format!("`presets` is a mapping of preset names to overrides, found {}", presets.kind_name()),
+        )
+        .help("e.g. `presets: { fast: { main*.fidelity: qss } }`")
+        .at(&presets.origin)
     })?;
     for (name, set) in entries {
         if set.as_map().is_none() {
-            return Err(ModelError::new(format!(
-                "preset `{name}` is a mapping of `block.parameter: value` overrides, found {}",
-                set.kind_name()
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Preset,
+                format!(
+                    "preset `{name}` is a mapping of `block.parameter: value` overrides, found {}",
+                    set.kind_name()
+                ),
+            )
             .help("the same syntax as the `overrides:` section, e.g. `main*.fidelity: qss`")
             .at(&set.origin));
         }
@@ -835,7 +1018,7 @@ fn select_preset(presets: Option<&Node>, wanted: &str, root: &Origin) -> Result<
     let names: Vec<&str> =
         presets.and_then(|p| p.as_map()).map(|m| m.iter().map(|(k, _)| k.as_str()).collect()).unwrap_or_default();
     let Some(set) = presets.and_then(|p| p.get(wanted)) else {
-        let err = ModelError::new(format!("unknown preset `{wanted}`"));
+        let err = ModelError::new(ModelErrorKind::Preset, format!("unknown preset `{wanted}`"));
         return Err(match presets {
             None => err.help("the model declares no `presets:`").at(root),
             Some(p) => {
@@ -871,7 +1054,11 @@ fn set_path(node: &mut Node, segs: &[&str], value: Node, origin: &Origin) -> Res
             }
             _ => {}
         }
-        return Err(ModelError::new(format!("cannot set `{first}`: not a parameter or list index here")).at(origin));
+        return Err(ModelError::new(
+            ModelErrorKind::Override,
+            format!("cannot set `{first}`: not a parameter or list index here"),
+        )
+        .at(origin));
     }
     let child = match &mut node.kind {
         NodeKind::Map(entries) => match entries.iter_mut().find(|(k, _)| k == first) {
@@ -884,10 +1071,20 @@ fn set_path(node: &mut Node, segs: &[&str], value: Node, origin: &Origin) -> Res
         NodeKind::Seq(items) => match first.parse::<usize>().ok().and_then(|i| items.get_mut(i)) {
             Some(v) => v,
             None => {
-                return Err(ModelError::new(format!("no list element `{first}` ({} elements)", items.len())).at(origin))
+                return Err(ModelError::new(
+                    ModelErrorKind::Override,
+                    format!("no list element `{first}` ({} elements)", items.len()),
+                )
+                .at(origin))
             }
         },
-        _ => return Err(ModelError::new(format!("cannot descend into `{first}`: not a mapping or list")).at(origin)),
+        _ => {
+            return Err(ModelError::new(
+                ModelErrorKind::Override,
+                format!("cannot descend into `{first}`: not a mapping or list"),
+            )
+            .at(origin))
+        }
     };
     set_path(child, rest, value, origin)
 }
@@ -895,7 +1092,8 @@ fn set_path(node: &mut Node, segs: &[&str], value: Node, origin: &Origin) -> Res
 /// Replace `$name` texts by the parameter `name`.
 fn substitute(node: &mut Node, parameters: &Node, depth: usize) -> Result<(), ModelError> {
     if depth > 64 {
-        return Err(ModelError::new("parameters refer to each other too deeply (a cycle?)").at(&node.origin));
+        return Err(ModelError::new(ModelErrorKind::Parameter, "parameters refer to each other too deeply (a cycle?)")
+            .at(&node.origin));
     }
     match &mut node.kind {
         NodeKind::Str(s) if s.starts_with('$') => {
@@ -914,9 +1112,12 @@ fn substitute(node: &mut Node, parameters: &Node, depth: usize) -> Result<(), Mo
                         None if names.is_empty() => "the model defines no `parameters`".to_string(),
                         None => format!("parameters: {}", names.join(", ")),
                     };
-                    return Err(ModelError::new(format!("unknown parameter reference `${pname}`"))
-                        .help(help)
-                        .at(&node.origin));
+                    return Err(ModelError::new(
+                        ModelErrorKind::Parameter,
+                        format!("unknown parameter reference `${pname}`"),
+                    )
+                    .help(help)
+                    .at(&node.origin));
                 }
             }
         }
@@ -942,7 +1143,7 @@ fn check_block_name(name: &str, origin: &Origin) -> Result<(), ModelError> {
     if ok {
         Ok(())
     } else {
-        Err(ModelError::new(format!("`{name}` is not a valid block name"))
+        Err(ModelError::new(ModelErrorKind::BlockName, format!("`{name}` is not a valid block name"))
             .help("letters, digits, `_` and `-`, starting with a letter")
             .at(origin))
     }
@@ -953,7 +1154,10 @@ fn check_type_first(name: &str, node: &Node) -> Result<(), ModelError> {
     match entries.first() {
         Some((k, v)) if k == "type" => {
             let tag = v.as_str().ok_or_else(|| {
-                ModelError::new("`type` is a block type name").block(name).param("type").at(&v.origin)
+                ModelError::new(ModelErrorKind::UnknownBlockType, "`type` is a block type name")
+                    .block(name)
+                    .param("type")
+                    .at(&v.origin)
             })?;
             // Whether the tag exists is decided by typetag's registry when the spec is
             // deserialized (types linked in from other crates count too); see
@@ -962,15 +1166,20 @@ fn check_type_first(name: &str, node: &Node) -> Result<(), ModelError> {
             Ok(())
         }
         Some((k, v)) => {
-            let err =
-                ModelError::new(format!("`type:` must be the first key of a block, found `{k}` first")).block(name);
+            let err = ModelError::new(
+                ModelErrorKind::TypeNotFirst,
+                format!("`type:` must be the first key of a block, found `{k}` first"),
+            )
+            .block(name);
             Err(if entries.iter().any(|(k, _)| k == "type") {
                 err.help("move `type:` to the top of the block").at(&v.origin)
             } else {
                 err.help("add `type: <block type>` as the first key").at(&v.origin)
             })
         }
-        None => Err(ModelError::new("empty block: it needs `type:` first").block(name).at(&node.origin)),
+        None => Err(ModelError::new(ModelErrorKind::TypeNotFirst, "empty block: it needs `type:` first")
+            .block(name)
+            .at(&node.origin)),
     }
 }
 
@@ -984,7 +1193,7 @@ fn deserialize_block(name: &str, node: &Node) -> Result<Box<dyn BlockSpec>, Mode
                 Some(n) => format!("did you mean `{n}`? known types: {}", known.join(", ")),
                 None => format!("known types: {}", known.join(", ")),
             };
-            return ModelError::new(format!("unknown block type `{tag}`"))
+            return ModelError::new(ModelErrorKind::UnknownBlockType, format!("unknown block type `{tag}`"))
                 .block(name)
                 .param("type")
                 .help(help)
@@ -997,16 +1206,25 @@ fn deserialize_block(name: &str, node: &Node) -> Result<Box<dyn BlockSpec>, Mode
 fn validate_engine(engine: &EngineSpec, node: &Node) -> Result<(), ModelError> {
     let at = |k: &str| node.get(k).map(|n| n.origin.clone()).unwrap_or(node.origin.clone());
     if engine.bore.0 <= 0.0 {
-        return Err(ModelError::new("must be positive").block("engine").param("bore").at(&at("bore")));
+        return Err(ModelError::new(ModelErrorKind::InvalidValue, "must be positive")
+            .block("engine")
+            .param("bore")
+            .at(&at("bore")));
     }
     if engine.stroke.0 <= 0.0 {
-        return Err(ModelError::new("must be positive").block("engine").param("stroke").at(&at("stroke")));
+        return Err(ModelError::new(ModelErrorKind::InvalidValue, "must be positive")
+            .block("engine")
+            .param("stroke")
+            .at(&at("stroke")));
     }
     if engine.strokes != 2 && engine.strokes != 4 {
-        return Err(ModelError::new(format!("an engine has 2 or 4 strokes per cycle, not {}", engine.strokes))
-            .block("engine")
-            .param("strokes")
-            .at(&at("strokes")));
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            format!("an engine has 2 or 4 strokes per cycle, not {}", engine.strokes),
+        )
+        .block("engine")
+        .param("strokes")
+        .at(&at("strokes")));
     }
     Ok(())
 }
@@ -1015,17 +1233,23 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelErr
     let at = |k: &str| node.get(k).map(|n| n.origin.clone()).unwrap_or(node.origin.clone());
     let deg = sim.step.0.to_degrees();
     if !(deg > 0.0 && deg <= 10.0) || (720.0 / deg - (720.0 / deg).round()).abs() > 1e-9 {
-        return Err(ModelError::new(format!("a crank-angle step of {deg} deg does not divide the cycle"))
-            .block("simulation")
-            .param("step")
-            .help("a step in (0, 10] deg that divides 360 deg, e.g. 0.25 deg, 0.5 deg, 1 deg")
-            .at(&at("step")));
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            format!("a crank-angle step of {deg} deg does not divide the cycle"),
+        )
+        .block("simulation")
+        .param("step")
+        .help("a step in (0, 10] deg that divides 360 deg, e.g. 0.25 deg, 0.5 deg, 1 deg")
+        .at(&at("step")));
     }
     if !(sim.tolerance > 0.0 && sim.tolerance < 1.0) {
-        return Err(ModelError::new("must be in (0, 1)").block("simulation").param("tolerance").at(&at("tolerance")));
+        return Err(ModelError::new(ModelErrorKind::InvalidValue, "must be in (0, 1)")
+            .block("simulation")
+            .param("tolerance")
+            .at(&at("tolerance")));
     }
     if sim.min_cycles < 2 || sim.max_cycles < sim.min_cycles {
-        return Err(ModelError::new("need 2 <= min_cycles <= max_cycles")
+        return Err(ModelError::new(ModelErrorKind::InvalidValue, "need 2 <= min_cycles <= max_cycles")
             .block("simulation")
             .param("max_cycles")
             .at(&at("max_cycles")));
@@ -1037,7 +1261,7 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelErr
 fn split_connection<'t>(text: &'t str, origin: &Origin) -> Result<(&'t str, &'t str), ModelError> {
     match text.split_once("->") {
         Some((a, b)) if !b.contains("->") => Ok((a.trim(), b.trim())),
-        _ => Err(ModelError::new(format!("malformed connection `{text}`"))
+        _ => Err(ModelError::new(ModelErrorKind::Connection, format!("malformed connection `{text}`"))
             .help("a connection is `block.port -> block.port`, e.g. `crank.main_load[{i}] -> main{i}.load`")
             .at(origin)),
     }
@@ -1047,7 +1271,7 @@ fn split_connection<'t>(text: &'t str, origin: &Origin) -> Result<(&'t str, &'t 
 fn split_endpoint<'t>(text: &'t str, origin: &Origin) -> Result<(&'t str, &'t str), ModelError> {
     match text.split_once('.') {
         Some((b, p)) if !b.is_empty() && !p.is_empty() => Ok((b, p)),
-        _ => Err(ModelError::new(format!("malformed port reference `{text}`"))
+        _ => Err(ModelError::new(ModelErrorKind::Connection, format!("malformed port reference `{text}`"))
             .help("a port is named `block.port`, e.g. `crank.speed`")
             .at(origin)),
     }
@@ -1078,9 +1302,12 @@ fn expand_connection(
             .map(Some)
             .collect();
         if found.is_empty() {
-            return Err(ModelError::new(format!("connection `{text}` matches no blocks for any `{{i}}`"))
-                .help(format!("blocks: {}", abbreviate(names)))
-                .at(origin));
+            return Err(ModelError::new(
+                ModelErrorKind::Connection,
+                format!("connection `{text}` matches no blocks for any `{{i}}`"),
+            )
+            .help(format!("blocks: {}", abbreviate(names)))
+            .at(origin));
         }
         found
     } else {
@@ -1103,17 +1330,19 @@ fn expand_connection(
                     Some(n) => format!("did you mean `{n}`? blocks: {}", abbreviate(names)),
                     None => format!("blocks: {}", abbreviate(names)),
                 };
-                return Err(ModelError::new(format!("connection `{text}`: unknown {side} block `{pattern}`"))
-                    .help(help)
-                    .at(origin));
+                return Err(ModelError::new(
+                    ModelErrorKind::UnknownBlock,
+                    format!("connection `{text}`: unknown {side} block `{pattern}`"),
+                )
+                .help(help)
+                .at(origin));
             }
         }
         if froms.len() > 1 && tos.len() > 1 {
-            return Err(ModelError::new(format!(
-                "connection `{text}` matches several blocks on both sides ({} and {})",
-                froms.len(),
-                tos.len()
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Connection,
+                format!("connection `{text}` matches several blocks on both sides ({} and {})", froms.len(), tos.len()),
+            )
             .help("pair them with `{i}`, e.g. `rod{i}.throw_force -> crank.throw_force[{i}]`")
             .at(origin));
         }

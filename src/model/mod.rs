@@ -18,7 +18,7 @@ use serde_yaml::{Mapping, Value};
 use tribograph_components::block::{Block, BuildContext, BuildError, FrictionGroup, OperatingPoint};
 use tribograph_components::physics::oil::Oil;
 
-pub use error::ModelError;
+pub use error::{ModelError, ModelErrorKind};
 pub use load::{load, LoadOptions, ModelEdit, ModelSource, DEFAULT_MODEL, EMBEDDED_LIBRARY};
 use node::{FileDir, Node, SourceFile};
 use sections::{EngineSpec, OperatingPointSpec, SimulationSpec};
@@ -115,7 +115,7 @@ impl Model {
 
     /// Turn a block's build error into a located model error.
     pub fn build_error(&self, block: &ModelBlock, e: BuildError) -> ModelError {
-        let mut err = ModelError::new(e.message).block(&block.name);
+        let mut err = ModelError::new(ModelErrorKind::Build, e.message).block(&block.name);
         let mut origin = &block.node.origin;
         if let Some(p) = &e.param {
             // `rings.0.tension` style paths locate nested values.

@@ -18,6 +18,8 @@ use std::sync::Arc;
 use serde::de::{self, DeserializeSeed, IntoDeserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 
+use super::error::ModelErrorKind;
+
 /// A loaded text file of a model.
 #[derive(Debug)]
 pub struct SourceFile {
@@ -496,6 +498,8 @@ pub fn locate(text: &str, path: &[Seg]) -> Option<(usize, usize, usize)> {
 /// Error raised while deserializing from a [`Node`].
 #[derive(Clone, Debug)]
 pub struct DeError {
+    /// What kind of mistake: an unknown or missing parameter, else an invalid value.
+    pub kind: ModelErrorKind,
     /// What is wrong.
     pub message: String,
     /// Where (the innermost node being read).
@@ -535,7 +539,7 @@ impl de::Error for DeError {
                 return last;
             }
         }
-        remember(DeError { message, origin: None, field: None, help: None })
+        remember(DeError { kind: ModelErrorKind::InvalidValue, message, origin: None, field: None, help: None })
     }
 
     fn unknown_field(field: &str, expected: &'static [&'static str]) -> Self {
@@ -544,6 +548,7 @@ impl de::Error for DeError {
             None => format!("valid parameters: {}", expected.join(", ")),
         };
         remember(DeError {
+            kind: ModelErrorKind::UnknownParameter,
             message: format!("unknown parameter `{field}`"),
             origin: None,
             field: Some(field.to_string()),
@@ -556,11 +561,18 @@ impl de::Error for DeError {
             Some(best) => format!("did you mean `{best}`? valid values: {}", expected.join(", ")),
             None => format!("valid values: {}", expected.join(", ")),
         };
-        remember(DeError { message: format!("unknown value `{variant}`"), origin: None, field: None, help: Some(help) })
+        remember(DeError {
+            kind: ModelErrorKind::InvalidValue,
+            message: format!("unknown value `{variant}`"),
+            origin: None,
+            field: None,
+            help: Some(help),
+        })
     }
 
     fn missing_field(field: &'static str) -> Self {
         remember(DeError {
+            kind: ModelErrorKind::MissingParameter,
             message: format!("missing parameter `{field}`"),
             origin: None,
             field: Some(field.to_string()),

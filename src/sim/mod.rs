@@ -175,6 +175,60 @@ struct Scratch {
     local: Vec<Vec<f64>>,
 }
 
+/// The buffers and bookkeeping of one run, allocated once by [`Simulator::allocate`] and
+/// reused by every cycle.
+struct RunState {
+    /// Steps per cycle.
+    n_steps: usize,
+    /// Crank angle of a step, rad.
+    step_angle: f64,
+    /// Time of a step, s.
+    h: f64,
+    /// Width of a trace row (the signal buffer).
+    row_len: usize,
+    /// The signal buffer.
+    signals: Vec<f64>,
+    /// The states.
+    x: Vec<f64>,
+    /// The blocks' local output buffers.
+    scratch: Scratch,
+    /// State derivatives at the step start and (Heun) at the predicted step end.
+    dx1: Vec<f64>,
+    dx2: Vec<f64>,
+    /// Heun's predicted states and the signals of the predictor evaluation.
+    x_pred: Vec<f64>,
+    sig2: Vec<f64>,
+    /// The running cycle's signals, one row per step, and crank angles.
+    trace: Vec<f64>,
+    crank_angle: Vec<f64>,
+    /// The previous cycle's friction means and cycle-end states.
+    prev_means: Option<Vec<f64>>,
+    prev_states: Option<Vec<f64>>,
+    /// The blocks' warnings so far.
+    warnings: Vec<String>,
+    /// The last finished cycle.
+    last: Option<RawRun>,
+    /// The last cycle's largest relative change, and where.
+    residual: f64,
+    worst: String,
+    /// Per state: whether the convergence test checks it.
+    checked: Vec<bool>,
+    /// Cycle-start extrapolation (module doc): the cycle-end states of the plain cycles since
+    /// the last extrapolation, whether it is still on, and the residual an extrapolation
+    /// followed (the next plain cycle must beat it).
+    plain_ends: Vec<Vec<f64>>,
+    extrapolation_on: bool,
+    extrapolated_at: Option<f64>,
+}
+
+/// What a cycle sums over its steps.
+struct CycleSums {
+    /// Friction power per entry of the breakdown.
+    friction: Vec<f64>,
+    /// Largest magnitude of each state.
+    state_scale: Vec<f64>,
+}
+
 impl Simulator {
     /// Prepare a simulation of `compiled` at `op`.
     pub fn new(compiled: Compiled, op: OperatingPoint, engine: &EngineSpec, settings: SimulationSpec) -> Self {
@@ -212,215 +266,299 @@ impl Simulator {
         &self.compiled
     }
 
-    /// Run cycles until periodic or the cycle limit.
+    /// Run cycles until periodic or the cycle limit, in stages: [`allocate`](Self::allocate)
+    /// the buffers, then per cycle [`run_cycle`](Self::run_cycle) (every step: evaluate,
+    /// integrate, end step), [`convergence`](Self::convergence), [`record_cycle`](Self::record_cycle)
+    /// and [`extrapolate`](Self::extrapolate), and at the end [`results`](Self::results).
     pub fn run(&mut self) -> Result<RawRun, SimError> {
+        let mut run = self.allocate();
+        for cycle in 0..self.settings.max_cycles as usize {
+            let sums = self.run_cycle(cycle, &mut run)?;
+            let means: Vec<f64> = sums.friction.iter().map(|s| s / run.n_steps as f64).collect();
+            self.collect_warnings(&mut run.warnings);
+            (run.residual, run.worst) = self.convergence(&run, &means, &sums.state_scale);
+            run.prev_means = Some(means.clone());
+            run.prev_states = Some(run.x.clone());
+            if self.record_cycle(cycle, &mut run, means) {
+                break;
+            }
+            self.extrapolate(&mut run, &sums.state_scale);
+        }
+        Ok(self.results(run))
+    }
+
+    /// Stage allocate: the step of the cycle, the signal buffer (the compiled initial values),
+    /// the blocks' initial states and every buffer the cycles reuse. Guarantees to the cycle
+    /// loop a whole number of steps per cycle and buffers of their final sizes.
+    fn allocate(&self) -> RunState {
         let n_steps = (self.cycle_angle / self.settings.step.0).round() as usize;
         let step_angle = self.cycle_angle / n_steps as f64;
         let omega = self.op.speed;
         let h = step_angle / omega;
-        let nf = self.compiled.friction.len();
-        let mut signals = self.compiled.signals.clone();
+        let signals = self.compiled.signals.clone();
         let row_len = signals.len();
         let mut x = vec![0.0; self.compiled.n_states];
         for (b, w) in self.compiled.blocks.iter().zip(&self.compiled.wiring) {
             b.initial_states(&mut x[w.states.clone()]);
         }
-        let mut scratch = Scratch { local: self.compiled.wiring.iter().map(|w| vec![0.0; w.local_len]).collect() };
-        let mut dx1 = vec![0.0; x.len()];
-        let mut dx2 = vec![0.0; x.len()];
-        let mut x_pred = vec![0.0; x.len()];
-        let mut sig2 = signals.clone();
-        let mut trace = vec![0.0; n_steps * row_len];
-        let mut crank_angle = vec![0.0; n_steps];
-        let mut prev_means: Option<Vec<f64>> = None;
-        let mut prev_states: Option<Vec<f64>> = None;
-        let mut warnings: Vec<String> = Vec::new();
-        let mut last: Option<RawRun> = None;
-        let mut residual = f64::INFINITY;
-        let mut worst = String::new();
         let checked: Vec<bool> = self
             .compiled
             .blocks
             .iter()
             .flat_map(|b| b.interface().states.iter().map(|s| s.checked_for_convergence).collect::<Vec<_>>())
             .collect();
-        let names = self.compiled.names.clone();
-        let op = self.op;
-        // Cycle-start extrapolation (module doc): the cycle-end states of the plain cycles since
-        // the last extrapolation, whether it is still on, and the residual an extrapolation
-        // followed (the next plain cycle must beat it).
-        let mut plain_ends: Vec<Vec<f64>> = Vec::new();
-        let mut extrapolate = true;
-        let mut extrapolated_at: Option<f64> = None;
+        RunState {
+            n_steps,
+            step_angle,
+            h,
+            row_len,
+            scratch: Scratch { local: self.compiled.wiring.iter().map(|w| vec![0.0; w.local_len]).collect() },
+            dx1: vec![0.0; x.len()],
+            dx2: vec![0.0; x.len()],
+            x_pred: vec![0.0; x.len()],
+            sig2: signals.clone(),
+            signals,
+            x,
+            trace: vec![0.0; n_steps * row_len],
+            crank_angle: vec![0.0; n_steps],
+            prev_means: None,
+            prev_states: None,
+            warnings: Vec::new(),
+            last: None,
+            residual: f64::INFINITY,
+            worst: String::new(),
+            checked,
+            plain_ends: Vec::new(),
+            extrapolation_on: true,
+            extrapolated_at: None,
+        }
+    }
 
-        for cycle in 0..self.settings.max_cycles as usize {
-            let mut friction_sum = vec![0.0; nf];
-            let mut state_scale = vec![0.0f64; x.len()];
-            for step in 0..n_steps {
-                let theta = step as f64 * step_angle;
-                let ctx = StepContext {
-                    time: (cycle * n_steps + step) as f64 * h,
-                    crank_angle: theta,
-                    cycle_angle: self.cycle_angle,
-                    step_angle,
-                    step_time: h,
-                    cycle,
-                    step,
-                    operating_point: self.op,
+    /// Stage cycle: every step of cycle `cycle` from its start angle: [`step`](Self::step),
+    /// [`integrate`](Self::integrate) the states, [`end_step`](Self::end_step). Leaves the
+    /// cycle's trace in `run.trace` and the cycle-end states in `run.x`; returns the cycle's
+    /// friction sums and state amplitudes. A block's failure keeps the cycles recorded before.
+    fn run_cycle(&mut self, cycle: usize, run: &mut RunState) -> Result<CycleSums, SimError> {
+        let mut sums =
+            CycleSums { friction: vec![0.0; self.compiled.friction.len()], state_scale: vec![0.0f64; run.x.len()] };
+        for step in 0..run.n_steps {
+            let ctx = StepContext {
+                time: (cycle * run.n_steps + step) as f64 * run.h,
+                crank_angle: step as f64 * run.step_angle,
+                cycle_angle: self.cycle_angle,
+                step_angle: run.step_angle,
+                step_time: run.h,
+                cycle,
+                step,
+                operating_point: self.op,
+            };
+            self.step(&ctx, run, &mut sums.friction).map_err(|(b, e)| self.fail(b, e, &ctx, &run.last))?;
+            if !run.x.is_empty() {
+                self.integrate(&ctx, run).map_err(|(b, e)| self.fail(b, e, &ctx, &run.last))?;
+                for (s, v) in sums.state_scale.iter_mut().zip(&run.x) {
+                    *s = s.max(v.abs());
+                }
+            }
+            self.end_step(&ctx, run).map_err(|(b, e)| self.fail(b, e, &ctx, &run.last))?;
+        }
+        Ok(sums)
+    }
+
+    /// The failure of block `block` in the step of `ctx`, keeping the last recorded cycle.
+    fn fail(&self, block: usize, e: BlockError, ctx: &StepContext, last: &Option<RawRun>) -> SimError {
+        SimError {
+            block: self.compiled.names[block].clone(),
+            crank_angle_deg: ctx.crank_angle.to_degrees(),
+            cycle: ctx.cycle,
+            operating_point: self.op,
+            message: e.message,
+            partial: last.clone().map(Box::new),
+        }
+    }
+
+    /// Stage step: every stage evaluated at the step start, the masters' outputs recorded for
+    /// their slaves, the state derivatives (`run.dx1`), the trace row and the friction sums.
+    fn step(
+        &mut self,
+        ctx: &StepContext,
+        run: &mut RunState,
+        friction_sum: &mut [f64],
+    ) -> Result<(), (usize, BlockError)> {
+        let step = ctx.step;
+        self.evaluate(ctx, &run.x, &mut run.signals, &mut run.scratch, false)?;
+        for (h, local) in self.history.iter_mut().zip(&run.scratch.local) {
+            if h.row_len > 0 {
+                h.rows[step * h.row_len..(step + 1) * h.row_len].copy_from_slice(local);
+            }
+        }
+        if !run.x.is_empty() {
+            self.derivatives(ctx, &run.x, &mut run.signals, &mut run.dx1)?;
+        }
+        let row_len = run.row_len;
+        run.trace[step * row_len..(step + 1) * row_len].copy_from_slice(&run.signals);
+        run.crank_angle[step] = ctx.crank_angle;
+        for (sum, f) in friction_sum.iter_mut().zip(&self.compiled.friction) {
+            *sum += run.signals[f.slot];
+        }
+        Ok(())
+    }
+
+    /// Stage integrate: the states advanced over the step from the derivatives at its start:
+    /// explicit Euler, or Heun (a predictor evaluation of the blocks feeding states at the step
+    /// end, the mean of both slopes).
+    fn integrate(&mut self, ctx: &StepContext, run: &mut RunState) -> Result<(), (usize, BlockError)> {
+        let h = run.h;
+        let x = &mut run.x;
+        match self.settings.integrator {
+            Integrator::Euler => {
+                for i in 0..x.len() {
+                    x[i] += h * run.dx1[i];
+                }
+            }
+            Integrator::Heun => {
+                for i in 0..x.len() {
+                    run.x_pred[i] = x[i] + h * run.dx1[i];
+                }
+                let ctx2 = StepContext {
+                    time: ctx.time + h,
+                    crank_angle: (ctx.crank_angle + run.step_angle) % self.cycle_angle,
+                    ..*ctx
                 };
-                let fail = |block: usize, e: BlockError, last: &Option<RawRun>| SimError {
-                    block: names[block].clone(),
-                    crank_angle_deg: theta.to_degrees(),
-                    cycle,
-                    operating_point: op,
-                    message: e.message,
-                    partial: last.clone().map(Box::new),
-                };
-                self.evaluate(&ctx, &x, &mut signals, &mut scratch, false).map_err(|(b, e)| fail(b, e, &last))?;
-                for (h, local) in self.history.iter_mut().zip(&scratch.local) {
-                    if h.row_len > 0 {
-                        h.rows[step * h.row_len..(step + 1) * h.row_len].copy_from_slice(local);
+                run.sig2.copy_from_slice(&run.signals);
+                self.evaluate(&ctx2, &run.x_pred, &mut run.sig2, &mut run.scratch, true)?;
+                self.derivatives(&ctx2, &run.x_pred, &mut run.sig2, &mut run.dx2)?;
+                for i in 0..x.len() {
+                    x[i] += 0.5 * h * (run.dx1[i] + run.dx2[i]);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Stage end step: every block but the slaves (from the second cycle on) applies its
+    /// implicit updates to its states, from the step's signals.
+    fn end_step(&mut self, ctx: &StepContext, run: &mut RunState) -> Result<(), (usize, BlockError)> {
+        for (bi, (b, w)) in self.compiled.blocks.iter_mut().zip(&self.compiled.wiring).enumerate() {
+            if ctx.cycle > 0 && self.compiled.slaves[bi].is_some() {
+                continue;
+            }
+            let inputs = Inputs::new(&run.signals, &w.input_offsets);
+            b.end_step(ctx, &mut run.x[w.states.clone()], inputs).map_err(|e| (bi, e))?;
+        }
+        Ok(())
+    }
+
+    /// The blocks' warnings of the cycle, each text once.
+    fn collect_warnings(&mut self, warnings: &mut Vec<String>) {
+        for (bi, b) in self.compiled.blocks.iter_mut().enumerate() {
+            for w in b.take_warnings() {
+                let msg = format!("{}: {}", self.compiled.names[bi], w.message);
+                if !warnings.contains(&msg) {
+                    warnings.push(msg);
+                }
+            }
+        }
+    }
+
+    /// Stage convergence: the largest relative change over the cycle, and where: of each
+    /// block's mean friction (against the largest block, so a block with nearly no friction
+    /// does not hold the run) and of each checked state (against its amplitude over the cycle).
+    /// Infinite after the first cycle.
+    fn convergence(&self, run: &RunState, means: &[f64], state_scale: &[f64]) -> (f64, String) {
+        match (&run.prev_means, &run.prev_states) {
+            (Some(pm), Some(ps)) => {
+                let scale = means.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-30);
+                let mut worst = (0.0f64, String::new());
+                for (f, (a, b)) in self.compiled.friction.iter().zip(means.iter().zip(pm)) {
+                    let r = (a - b).abs() / scale;
+                    if r > worst.0 {
+                        worst = (r, format!("friction of `{}`", f.name));
                     }
                 }
-                if !x.is_empty() {
-                    self.derivatives(&ctx, &x, &mut signals, &mut dx1).map_err(|(b, e)| fail(b, e, &last))?;
-                }
-                trace[step * row_len..(step + 1) * row_len].copy_from_slice(&signals);
-                crank_angle[step] = theta;
-                for (sum, f) in friction_sum.iter_mut().zip(&self.compiled.friction) {
-                    *sum += signals[f.slot];
-                }
-                if !x.is_empty() {
-                    match self.settings.integrator {
-                        Integrator::Euler => {
-                            for i in 0..x.len() {
-                                x[i] += h * dx1[i];
-                            }
-                        }
-                        Integrator::Heun => {
-                            for i in 0..x.len() {
-                                x_pred[i] = x[i] + h * dx1[i];
-                            }
-                            let ctx2 = StepContext {
-                                time: ctx.time + h,
-                                crank_angle: (theta + step_angle) % self.cycle_angle,
-                                ..ctx
-                            };
-                            sig2.copy_from_slice(&signals);
-                            self.evaluate(&ctx2, &x_pred, &mut sig2, &mut scratch, true)
-                                .map_err(|(b, e)| fail(b, e, &last))?;
-                            self.derivatives(&ctx2, &x_pred, &mut sig2, &mut dx2)
-                                .map_err(|(b, e)| fail(b, e, &last))?;
-                            for i in 0..x.len() {
-                                x[i] += 0.5 * h * (dx1[i] + dx2[i]);
-                            }
-                        }
-                    }
-                    for (s, v) in state_scale.iter_mut().zip(&x) {
-                        *s = s.max(v.abs());
-                    }
-                }
-                for (bi, (b, w)) in self.compiled.blocks.iter_mut().zip(&self.compiled.wiring).enumerate() {
-                    if cycle > 0 && self.compiled.slaves[bi].is_some() {
+                for (i, ((a, b), sc)) in run.x.iter().zip(ps).zip(state_scale).enumerate() {
+                    if !run.checked[i] {
                         continue;
                     }
-                    let inputs = Inputs::new(&signals, &w.input_offsets);
-                    b.end_step(&ctx, &mut x[w.states.clone()], inputs).map_err(|e| fail(bi, e, &last))?;
-                }
-            }
-            let means: Vec<f64> = friction_sum.iter().map(|s| s / n_steps as f64).collect();
-            for (bi, b) in self.compiled.blocks.iter_mut().enumerate() {
-                for w in b.take_warnings() {
-                    let msg = format!("{}: {}", self.compiled.names[bi], w.message);
-                    if !warnings.contains(&msg) {
-                        warnings.push(msg);
+                    let r = (a - b).abs() / sc.max(1e-300);
+                    if r > worst.0 {
+                        worst = (r, self.state_name(i));
                     }
                 }
+                (worst.0, worst.1)
             }
-            // Convergence: relative change of each block's mean friction (against the largest
-            // block, so a block with nearly no friction does not hold the run) and of states.
-            (residual, worst) = match (&prev_means, &prev_states) {
-                (Some(pm), Some(ps)) => {
-                    let scale = means.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-30);
-                    let mut worst = (0.0f64, String::new());
-                    for (f, (a, b)) in self.compiled.friction.iter().zip(means.iter().zip(pm)) {
-                        let r = (a - b).abs() / scale;
-                        if r > worst.0 {
-                            worst = (r, format!("friction of `{}`", f.name));
-                        }
-                    }
-                    for (i, ((a, b), sc)) in x.iter().zip(ps).zip(&state_scale).enumerate() {
-                        if !checked[i] {
-                            continue;
-                        }
-                        let r = (a - b).abs() / sc.max(1e-300);
-                        if r > worst.0 {
-                            worst = (r, self.state_name(i));
-                        }
-                    }
-                    (worst.0, worst.1)
-                }
-                _ => (f64::INFINITY, String::new()),
-            };
-            prev_means = Some(means.clone());
-            prev_states = Some(x.clone());
-            let mut signal_means = vec![0.0; row_len];
-            for step in 0..n_steps {
-                for (m, v) in signal_means.iter_mut().zip(&trace[step * row_len..(step + 1) * row_len]) {
-                    *m += v;
-                }
-            }
-            for m in &mut signal_means {
-                *m /= n_steps as f64;
-            }
-            let converged = cycle + 1 >= self.settings.min_cycles as usize && residual <= self.settings.tolerance;
-            // The finished cycle's trace moves into the record; the record it replaces lends its
-            // buffer to the next cycle (no copy of the trace per cycle).
-            let spare = match last.take() {
-                Some(previous) => previous.trace,
-                None => vec![0.0; n_steps * row_len],
-            };
-            let recorded = std::mem::replace(&mut trace, spare);
-            last = Some(RawRun {
-                cycles: cycle + 1,
-                converged,
-                residual,
-                mean_friction_power: means,
-                signal_means,
-                crank_angle: crank_angle.clone(),
-                trace: recorded,
-                row_len,
-                warnings: warnings.clone(),
-            });
-            if converged {
-                break;
-            }
-            if let Some(before) = extrapolated_at.take() {
-                // Safeguard: the plain cycle from an extrapolated start must change less than
-                // the cycle the extrapolation followed, else plain cycling goes on alone.
-                if residual >= before || residual.is_nan() {
-                    extrapolate = false;
-                }
-            }
-            if extrapolate {
-                plain_ends.push(x.clone());
-                if plain_ends.len() >= 3 && self.extrapolate_cycle_start(&plain_ends, &state_scale, &checked, &mut x) {
-                    extrapolated_at = Some(residual);
-                    // The next cycle's state change is measured from where it starts.
-                    prev_states = Some(x.clone());
-                    plain_ends.clear();
-                    plain_ends.push(x.clone());
-                }
+            _ => (f64::INFINITY, String::new()),
+        }
+    }
+
+    /// Stage record: the finished cycle becomes `run.last` (its friction means, signal means
+    /// and trace); returns whether the run has converged.
+    fn record_cycle(&self, cycle: usize, run: &mut RunState, means: Vec<f64>) -> bool {
+        let (n_steps, row_len) = (run.n_steps, run.row_len);
+        let mut signal_means = vec![0.0; row_len];
+        for step in 0..n_steps {
+            for (m, v) in signal_means.iter_mut().zip(&run.trace[step * row_len..(step + 1) * row_len]) {
+                *m += v;
             }
         }
-        let mut run = last.expect("at least one cycle");
-        if !run.converged {
-            run.warnings.push(format!(
-                "not converged after {} cycles: largest relative change {:.3e} > tolerance {:.1e} (in {worst})",
-                run.cycles, residual, self.settings.tolerance
+        for m in &mut signal_means {
+            *m /= n_steps as f64;
+        }
+        let converged = cycle + 1 >= self.settings.min_cycles as usize && run.residual <= self.settings.tolerance;
+        // The finished cycle's trace moves into the record; the record it replaces lends its
+        // buffer to the next cycle (no copy of the trace per cycle).
+        let spare = match run.last.take() {
+            Some(previous) => previous.trace,
+            None => vec![0.0; n_steps * row_len],
+        };
+        let recorded = std::mem::replace(&mut run.trace, spare);
+        run.last = Some(RawRun {
+            cycles: cycle + 1,
+            converged,
+            residual: run.residual,
+            mean_friction_power: means,
+            signal_means,
+            crank_angle: run.crank_angle.clone(),
+            trace: recorded,
+            row_len,
+            warnings: run.warnings.clone(),
+        });
+        converged
+    }
+
+    /// Stage extrapolation (module doc): after three plain cycles, the next cycle starts from
+    /// the extrapolated limit of their cycle-end states; a plain cycle from an extrapolated
+    /// start must change less than the cycle the extrapolation followed, else extrapolation is
+    /// off for the rest of the run.
+    fn extrapolate(&self, run: &mut RunState, state_scale: &[f64]) {
+        if let Some(before) = run.extrapolated_at.take() {
+            if run.residual >= before || run.residual.is_nan() {
+                run.extrapolation_on = false;
+            }
+        }
+        if run.extrapolation_on {
+            run.plain_ends.push(run.x.clone());
+            if run.plain_ends.len() >= 3
+                && self.extrapolate_cycle_start(&run.plain_ends, state_scale, &run.checked, &mut run.x)
+            {
+                run.extrapolated_at = Some(run.residual);
+                // The next cycle's state change is measured from where it starts.
+                run.prev_states = Some(run.x.clone());
+                run.plain_ends.clear();
+                run.plain_ends.push(run.x.clone());
+            }
+        }
+    }
+
+    /// Stage results: the last recorded cycle, with a warning if it did not converge.
+    fn results(&self, run: RunState) -> RawRun {
+        let mut raw = run.last.expect("at least one cycle");
+        if !raw.converged {
+            raw.warnings.push(format!(
+                "not converged after {} cycles: largest relative change {:.3e} > tolerance {:.1e} (in {})",
+                raw.cycles, run.residual, self.settings.tolerance, run.worst
             ));
         }
-        Ok(run)
+        raw
     }
 
     /// Geometric (Aitken) extrapolation of the cycle-start states of the blocks that hold the

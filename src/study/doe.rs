@@ -17,7 +17,7 @@ use tribograph_components::units::{parse_quantity, split_number, Dimension};
 
 use super::{RunError, RunSummary};
 use crate::model::node::{nearest, FileDir, Node, NodeKind, Origin, SourceFile};
-use crate::model::{load, LoadOptions, Model, ModelError, ModelSource};
+use crate::model::{load, LoadOptions, Model, ModelError, ModelErrorKind, ModelSource};
 
 /// How the samples are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -75,9 +75,11 @@ const DOE_KEYS: &[&str] = &["design", "samples", "seed", "speeds", "oil_temperat
 /// ```
 pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
     let file = Arc::new(SourceFile { name: name.to_string(), dir: FileDir::Disk(".".into()), text: text.to_string() });
-    let root = Node::parse(file.clone()).map_err(|(m, p)| ModelError::new(m).at_position(p, Some(file.clone())))?;
+    let root = Node::parse(file.clone())
+        .map_err(|(m, p)| ModelError::new(ModelErrorKind::Yaml, m).at_position(p, Some(file.clone())))?;
     let Some(entries) = root.as_map() else {
-        return Err(ModelError::new("a DOE file is a mapping (design, parameters, ...)").at(&root.origin));
+        return Err(ModelError::new(ModelErrorKind::Shape, "a DOE file is a mapping (design, parameters, ...)")
+            .at(&root.origin));
     };
     for (k, v) in entries {
         if !DOE_KEYS.contains(&k.as_str()) {
@@ -85,7 +87,9 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
                 Some(n) => format!("did you mean `{n}`? keys: {}", DOE_KEYS.join(", ")),
                 None => format!("keys: {}", DOE_KEYS.join(", ")),
             };
-            return Err(ModelError::new(format!("unknown key `{k}` in the DOE file")).help(help).at(&v.origin));
+            return Err(ModelError::new(ModelErrorKind::UnknownKey, format!("unknown key `{k}` in the DOE file"))
+                .help(help)
+                .at(&v.origin));
         }
     }
     let design = match root.get("design") {
@@ -93,7 +97,7 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
         Some(d) => match d.as_str() {
             Some("grid") => Design::Grid,
             Some("lhs") => Design::Lhs,
-            _ => return Err(ModelError::new("`design` is `grid` or `lhs`").at(&d.origin)),
+            _ => return Err(ModelError::new(ModelErrorKind::InvalidValue, "`design` is `grid` or `lhs`").at(&d.origin)),
         },
     };
     let int = |key: &str, default: i64| -> Result<i64, ModelError> {
@@ -101,7 +105,8 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
             None => Ok(default),
             Some(n) => match n.kind {
                 NodeKind::Int(i) if i >= 0 => Ok(i),
-                _ => Err(ModelError::new(format!("`{key}` is a whole number >= 0")).at(&n.origin)),
+                _ => Err(ModelError::new(ModelErrorKind::InvalidValue, format!("`{key}` is a whole number >= 0"))
+                    .at(&n.origin)),
             },
         }
     };
@@ -109,7 +114,11 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
     let seed = int("seed", 1)? as u64;
     if design == Design::Lhs && !(1..=100_000).contains(&samples) {
         let o = root.get("samples").map_or(root.origin.clone(), |n| n.origin.clone());
-        return Err(ModelError::new("a Latin hypercube needs `samples`: a number from 1 to 100000").at(&o));
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            "a Latin hypercube needs `samples`: a number from 1 to 100000",
+        )
+        .at(&o));
     }
     let speeds = match root.get("speeds") {
         Some(n) => quantity_list(n, Dimension::AngularVelocity, "speeds")?,
@@ -119,11 +128,13 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
         Some(n) => quantity_list(n, Dimension::Temperature, "oil_temperatures")?,
         None => Vec::new(),
     };
-    let params_node = root
-        .get("parameters")
-        .ok_or_else(|| ModelError::new("missing `parameters` (`--set` paths and their levels)").at(&root.origin))?;
+    let params_node = root.get("parameters").ok_or_else(|| {
+        ModelError::new(ModelErrorKind::MissingKey, "missing `parameters` (`--set` paths and their levels)")
+            .at(&root.origin)
+    })?;
     let Some(params) = params_node.as_map() else {
-        return Err(ModelError::new("`parameters` is a mapping of `--set` paths to levels").at(&params_node.origin));
+        return Err(ModelError::new(ModelErrorKind::Shape, "`parameters` is a mapping of `--set` paths to levels")
+            .at(&params_node.origin));
     };
     let mut parameters = Vec::new();
     for (path, v) in params {
@@ -134,44 +145,57 @@ pub fn read_doe(text: &str, name: &str) -> Result<DoeSpec, ModelError> {
             }
             NodeKind::Map(_) => {
                 let bound = |k: &str| -> Result<(f64, String), ModelError> {
-                    let n = v.get(k).ok_or_else(|| ModelError::new(format!("`{path}` needs `{k}`")).at(&v.origin))?;
+                    let n = v.get(k).ok_or_else(|| {
+                        ModelError::new(ModelErrorKind::MissingKey, format!("`{path}` needs `{k}`")).at(&v.origin)
+                    })?;
                     let t = scalar_text(n)?;
-                    split_number(&t)
-                        .map(|(x, u)| (x, u.to_string()))
-                        .ok_or_else(|| ModelError::new(format!("`{t}` is not a number with a unit")).at(&n.origin))
+                    split_number(&t).map(|(x, u)| (x, u.to_string())).ok_or_else(|| {
+                        ModelError::new(ModelErrorKind::InvalidValue, format!("`{t}` is not a number with a unit"))
+                            .at(&n.origin)
+                    })
                 };
                 let (lo, unit) = bound("min")?;
                 let (hi, unit_hi) = bound("max")?;
                 if unit != unit_hi || hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
-                    return Err(ModelError::new(format!("`{path}`: need min < max in the same unit"))
-                        .help("e.g. `{min: 20 N, max: 40 N}`")
-                        .at(&v.origin));
+                    return Err(ModelError::new(
+                        ModelErrorKind::InvalidValue,
+                        format!("`{path}`: need min < max in the same unit"),
+                    )
+                    .help("e.g. `{min: 20 N, max: 40 N}`")
+                    .at(&v.origin));
                 }
                 let levels = match v.get("levels") {
                     None => 3,
                     Some(n) => match n.kind {
                         NodeKind::Int(i) if (2..=1000).contains(&i) => i as usize,
-                        _ => return Err(ModelError::new("`levels` is a whole number from 2 to 1000").at(&n.origin)),
+                        _ => {
+                            return Err(ModelError::new(
+                                ModelErrorKind::InvalidValue,
+                                "`levels` is a whole number from 2 to 1000",
+                            )
+                            .at(&n.origin))
+                        }
                     },
                 };
                 p.range = Some((lo, hi, unit, levels));
             }
             _ => {
-                return Err(ModelError::new(format!(
-                    "`{path}`: give a list of levels or a range `{{min: .., max: ..}}`"
-                ))
+                return Err(ModelError::new(
+                    ModelErrorKind::Shape,
+                    format!("`{path}`: give a list of levels or a range `{{min: .., max: ..}}`"),
+                )
                 .at(&v.origin))
             }
         }
         if design == Design::Lhs && p.range.is_none() {
-            return Err(ModelError::new(format!("`{path}`: a Latin hypercube samples ranges"))
+            return Err(ModelError::new(ModelErrorKind::Study, format!("`{path}`: a Latin hypercube samples ranges"))
                 .help("write `{min: .., max: ..}`, or use `design: grid` for listed levels")
                 .at(&v.origin));
         }
         parameters.push(p);
     }
     if parameters.is_empty() {
-        return Err(ModelError::new("`parameters` is empty").at(&params_node.origin));
+        return Err(ModelError::new(ModelErrorKind::Study, "`parameters` is empty").at(&params_node.origin));
     }
     Ok(DoeSpec { design, samples, seed, speeds, oil_temperatures, parameters })
 }
@@ -182,19 +206,24 @@ fn scalar_text(n: &Node) -> Result<String, ModelError> {
         NodeKind::Int(i) => Ok(i.to_string()),
         NodeKind::Float(f) => Ok(format!("{f}")),
         NodeKind::Bool(b) => Ok(b.to_string()),
-        _ => Err(ModelError::new(format!("a level is a value, found {}", n.kind_name())).at(&n.origin)),
+        _ => Err(ModelError::new(ModelErrorKind::Shape, format!("a level is a value, found {}", n.kind_name()))
+            .at(&n.origin)),
     }
 }
 
 fn quantity_list(n: &Node, dim: Dimension, key: &str) -> Result<Vec<f64>, ModelError> {
     let NodeKind::Seq(items) = &n.kind else {
-        return Err(ModelError::new(format!("`{key}` is a list of quantities with units")).at(&n.origin));
+        return Err(
+            ModelError::new(ModelErrorKind::Shape, format!("`{key}` is a list of quantities with units")).at(&n.origin)
+        );
     };
     items
         .iter()
         .map(|i| {
             let t = scalar_text(i)?;
-            parse_quantity(&t, dim).map_err(|e| ModelError::new(format!("`{key}`: `{t}`: {e}")).at(&i.origin))
+            parse_quantity(&t, dim).map_err(|e| {
+                ModelError::new(ModelErrorKind::InvalidValue, format!("`{key}`: `{t}`: {e}")).at(&i.origin)
+            })
         })
         .collect()
 }
@@ -385,7 +414,7 @@ pub struct Sensitivity {
 pub fn scaled_overrides(model: &Model, path: &str, factor: f64) -> Result<Vec<String>, ModelError> {
     let origin = Origin::CommandLine(path.to_string());
     let Some((head, rest)) = path.split_once('.') else {
-        return Err(ModelError::new(format!("`{path}` names no parameter"))
+        return Err(ModelError::new(ModelErrorKind::Override, format!("`{path}` names no parameter"))
             .help("a path is `block.parameter`, globs allowed: `main*.clearance`")
             .at(&origin));
     };
@@ -393,7 +422,9 @@ pub fn scaled_overrides(model: &Model, path: &str, factor: f64) -> Result<Vec<St
     if blocks.is_empty() {
         let names: Vec<&str> = model.blocks.iter().map(|b| b.name.as_str()).collect();
         let help = nearest(head, names.iter().copied()).map(|n| format!("did you mean `{n}`?")).unwrap_or_default();
-        return Err(ModelError::new(format!("`{path}` matches no block")).help(help).at(&origin));
+        return Err(ModelError::new(ModelErrorKind::Override, format!("`{path}` matches no block"))
+            .help(help)
+            .at(&origin));
     }
     let mut out = Vec::new();
     for b in blocks {
@@ -407,7 +438,7 @@ pub fn scaled_overrides(model: &Model, path: &str, factor: f64) -> Result<Vec<St
             node = next.ok_or_else(|| {
                 let keys: Vec<&str> =
                     node.as_map().map(|m| m.iter().map(|(k, _)| k.as_str()).collect()).unwrap_or_default();
-                ModelError::new(format!("block `{}` has no parameter `{rest}` set", b.name))
+                ModelError::new(ModelErrorKind::Study, format!("block `{}` has no parameter `{rest}` set", b.name))
                     .block(&b.name)
                     .help(match nearest(seg, keys.iter().copied()) {
                         Some(n) => {
@@ -420,7 +451,9 @@ pub fn scaled_overrides(model: &Model, path: &str, factor: f64) -> Result<Vec<St
         }
         let text = scalar_text(node)?;
         let (value, unit) = split_number(&text).ok_or_else(|| {
-            ModelError::new(format!("`{}.{rest}` is `{text}`, not a number", b.name)).block(&b.name).at(&node.origin)
+            ModelError::new(ModelErrorKind::InvalidValue, format!("`{}.{rest}` is `{text}`, not a number", b.name))
+                .block(&b.name)
+                .at(&node.origin)
         })?;
         out.push(format!("{}.{rest}={}", b.name, format_value(value * factor, unit)));
     }
@@ -437,7 +470,11 @@ pub fn run_sensitivity(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Sensitivity>, DoeError> {
     if !(relative_step > 0.0 && relative_step < 1.0) {
-        return Err(ModelError::new(format!("the relative step must lie in (0, 1), got {relative_step}")).into());
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            format!("the relative step must lie in (0, 1), got {relative_step}"),
+        )
+        .into());
     }
     let base = load(source, options)?;
     super::check(&base)?;

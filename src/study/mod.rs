@@ -18,7 +18,7 @@ use tribograph_components::block::{FrictionGroup, OperatingPoint, OutputRole};
 
 use crate::graph;
 use crate::model::node::{Node, NodeKind, Origin};
-use crate::model::{Model, ModelEdit, ModelError};
+use crate::model::{Model, ModelEdit, ModelError, ModelErrorKind};
 use crate::sim::{RawRun, SimError, Simulator};
 
 /// The operating point as reported.
@@ -209,7 +209,10 @@ pub fn oil_swap(model: &Model, name: &str) -> Result<Option<ModelEdit>, ModelErr
         return Ok(None);
     }
     let Some(oil_block) = model.blocks.iter().find(|b| b.tag == "oil").map(|b| b.name.clone()) else {
-        return Err(ModelError::new(format!("--oil {name}: the model has no `oil` block to replace")));
+        return Err(ModelError::new(
+            ModelErrorKind::Edit,
+            format!("--oil {name}: the model has no `oil` block to replace"),
+        ));
     };
     let o = Origin::CommandLine(format!("--oil {name}"));
     let text = |s: String| Node { kind: NodeKind::Str(s), origin: o.clone() };
@@ -233,7 +236,12 @@ pub fn check(model: &Model) -> Result<graph::Compiled, ModelError> {
 /// Run one operating point.
 pub fn run(model: &Model, op: OperatingPoint) -> Result<RunResult, RunError> {
     if !(op.speed > 0.0 && op.speed.is_finite()) {
-        return Err(ModelError::new(format!("speed must be positive, got {} rad/s", op.speed)).param("speed").into());
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            format!("speed must be positive, got {} rad/s", op.speed),
+        )
+        .param("speed")
+        .into());
     }
     let built = model.build(op)?;
     let compiled = graph::compile(model, built.blocks, model.simulation.parallel_threshold_us)?;

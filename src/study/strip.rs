@@ -18,7 +18,7 @@ use tribograph_components::units::{parse_quantity, Dimension};
 
 use super::{RunError, RunResult};
 use crate::model::node::{nearest, Node, NodeKind, Origin};
-use crate::model::{load, LoadOptions, Model, ModelBlock, ModelEdit, ModelError, ModelSource};
+use crate::model::{load, LoadOptions, Model, ModelBlock, ModelEdit, ModelError, ModelErrorKind, ModelSource};
 
 /// One configuration of the sequence, as run.
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -182,16 +182,21 @@ const STRIP_KEYS: &[&str] = &["speeds", "oil_temperatures", "steps"];
 
 fn declared_sequence(steps: &Node) -> Result<Vec<StripStep>, ModelError> {
     let NodeKind::Seq(items) = &steps.kind else {
-        return Err(
-            ModelError::new("`strip.steps` is a list of steps (name, remove, add, connections, set)").at(&steps.origin)
-        );
+        return Err(ModelError::new(
+            ModelErrorKind::Shape,
+            "`strip.steps` is a list of steps (name, remove, add, connections, set)",
+        )
+        .at(&steps.origin));
     };
     let mut out: Vec<StripStep> = Vec::new();
     for item in items {
         let Some(entries) = item.as_map() else {
-            return Err(ModelError::new(format!("a strip step is a mapping, found {}", item.kind_name()))
-                .help(format!("keys: {}", STEP_KEYS.join(", ")))
-                .at(&item.origin));
+            return Err(ModelError::new(
+                ModelErrorKind::Shape,
+                format!("a strip step is a mapping, found {}", item.kind_name()),
+            )
+            .help(format!("keys: {}", STEP_KEYS.join(", ")))
+            .at(&item.origin));
         };
         for (k, v) in entries {
             if !STEP_KEYS.contains(&k.as_str()) {
@@ -199,16 +204,20 @@ fn declared_sequence(steps: &Node) -> Result<Vec<StripStep>, ModelError> {
                     Some(n) => format!("did you mean `{n}`? keys: {}", STEP_KEYS.join(", ")),
                     None => format!("keys: {}", STEP_KEYS.join(", ")),
                 };
-                return Err(ModelError::new(format!("unknown key `{k}` in a strip step")).help(help).at(&v.origin));
+                return Err(ModelError::new(ModelErrorKind::UnknownKey, format!("unknown key `{k}` in a strip step"))
+                    .help(help)
+                    .at(&v.origin));
             }
         }
         let name = item
             .get("name")
             .and_then(|n| n.as_str())
-            .ok_or_else(|| ModelError::new("a strip step needs a `name` (a text)").at(&item.origin))?
+            .ok_or_else(|| {
+                ModelError::new(ModelErrorKind::MissingKey, "a strip step needs a `name` (a text)").at(&item.origin)
+            })?
             .to_string();
         if name == "full" || out.iter().any(|s| s.name == name) {
-            return Err(ModelError::new(format!("strip step name `{name}` is used twice"))
+            return Err(ModelError::new(ModelErrorKind::Strip, format!("strip step name `{name}` is used twice"))
                 .help("`full` is the name of the complete engine, configuration 0")
                 .at(&item.get("name").unwrap_or(item).origin));
         }
@@ -219,7 +228,11 @@ fn declared_sequence(steps: &Node) -> Result<Vec<StripStep>, ModelError> {
         }
         if let Some(a) = item.get("add") {
             let Some(blocks) = a.as_map() else {
-                return Err(ModelError::new("`add` is a mapping of block names to block entries").at(&a.origin));
+                return Err(ModelError::new(
+                    ModelErrorKind::Shape,
+                    "`add` is a mapping of block names to block entries",
+                )
+                .at(&a.origin));
             };
             edit.add = blocks.clone();
         }
@@ -228,12 +241,13 @@ fn declared_sequence(steps: &Node) -> Result<Vec<StripStep>, ModelError> {
         }
         if let Some(s) = item.get("set") {
             let Some(entries) = s.as_map() else {
-                return Err(ModelError::new("`set` is a mapping of `block.parameter: value`").at(&s.origin));
+                return Err(ModelError::new(ModelErrorKind::Shape, "`set` is a mapping of `block.parameter: value`")
+                    .at(&s.origin));
             };
             edit.set = entries.iter().map(|(k, v)| (k.clone(), v.clone(), v.origin.clone())).collect();
         }
         if edit.remove.is_empty() && edit.add.is_empty() && edit.set.is_empty() {
-            return Err(ModelError::new(format!("{label} changes nothing"))
+            return Err(ModelError::new(ModelErrorKind::Strip, format!("{label} changes nothing"))
                 .help("a step removes blocks (`remove`), adds replacements (`add`, `connections`) or sets parameters")
                 .at(&item.origin));
         }
@@ -241,7 +255,7 @@ fn declared_sequence(steps: &Node) -> Result<Vec<StripStep>, ModelError> {
         out.push(StripStep { name, description, edit });
     }
     if out.is_empty() {
-        return Err(ModelError::new("`strip.steps` is empty").at(&steps.origin));
+        return Err(ModelError::new(ModelErrorKind::Strip, "`strip.steps` is empty").at(&steps.origin));
     }
     Ok(out)
 }
@@ -250,13 +264,16 @@ fn text_list(node: &Node, key: &str, what: &str) -> Result<Vec<(String, Origin)>
     let items: Vec<&Node> = match &node.kind {
         NodeKind::Seq(items) => items.iter().collect(),
         NodeKind::Str(_) => vec![node],
-        _ => return Err(ModelError::new(format!("`{key}` is a list of {what}")).at(&node.origin)),
+        _ => {
+            return Err(ModelError::new(ModelErrorKind::Shape, format!("`{key}` is a list of {what}")).at(&node.origin))
+        }
     };
     items
         .into_iter()
         .map(|n| {
             n.as_str().map(|s| (s.to_string(), n.origin.clone())).ok_or_else(|| {
-                ModelError::new(format!("`{key}` is a list of {what}, found {}", n.kind_name())).at(&n.origin)
+                ModelError::new(ModelErrorKind::Shape, format!("`{key}` is a list of {what}, found {}", n.kind_name()))
+                    .at(&n.origin)
             })
         })
         .collect()
@@ -542,7 +559,8 @@ pub fn run_strip(
 
 fn check_strip_keys(strip: &Node) -> Result<(), ModelError> {
     let Some(entries) = strip.as_map() else {
-        return Err(ModelError::new("`strip` is a mapping (speeds, oil_temperatures, steps)").at(&strip.origin));
+        return Err(ModelError::new(ModelErrorKind::Shape, "`strip` is a mapping (speeds, oil_temperatures, steps)")
+            .at(&strip.origin));
     };
     for (k, v) in entries {
         if !STRIP_KEYS.contains(&k.as_str()) {
@@ -550,7 +568,9 @@ fn check_strip_keys(strip: &Node) -> Result<(), ModelError> {
                 Some(n) => format!("did you mean `{n}`? keys: {}", STRIP_KEYS.join(", ")),
                 None => format!("keys: {}", STRIP_KEYS.join(", ")),
             };
-            return Err(ModelError::new(format!("unknown key `{k}` in `strip`")).help(help).at(&v.origin));
+            return Err(ModelError::new(ModelErrorKind::UnknownKey, format!("unknown key `{k}` in `strip`"))
+                .help(help)
+                .at(&v.origin));
         }
     }
     Ok(())
@@ -558,7 +578,11 @@ fn check_strip_keys(strip: &Node) -> Result<(), ModelError> {
 
 fn quantities(node: &Node, dim: Dimension, key: &str) -> Result<Vec<f64>, ModelError> {
     let NodeKind::Seq(items) = &node.kind else {
-        return Err(ModelError::new(format!("`strip.{key}` is a list of quantities with units")).at(&node.origin));
+        return Err(ModelError::new(
+            ModelErrorKind::Shape,
+            format!("`strip.{key}` is a list of quantities with units"),
+        )
+        .at(&node.origin));
     };
     items
         .iter()
@@ -570,7 +594,11 @@ fn quantities(node: &Node, dim: Dimension, key: &str) -> Result<Vec<f64>, ModelE
                 _ => String::new(),
             };
             parse_quantity(&text, dim).map_err(|e| {
-                ModelError::new(format!("`strip.{key}`: `{text}` is not a {}: {e}", dim.name())).at(&n.origin)
+                ModelError::new(
+                    ModelErrorKind::InvalidValue,
+                    format!("`strip.{key}`: `{text}` is not a {}: {e}", dim.name()),
+                )
+                .at(&n.origin)
             })
         })
         .collect()
@@ -588,20 +616,18 @@ fn check_measured(
                 Some(n) => format!("did you mean `{n}`? configurations: {}", names.join(", ")),
                 None => format!("configurations: {}", names.join(", ")),
             };
-            return Err(ModelError::new(format!(
-                "measured data row {}: unknown configuration `{}`",
-                i + 1,
-                m.configuration
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::MeasuredData,
+                format!("measured data row {}: unknown configuration `{}`", i + 1, m.configuration),
+            )
             .help(help));
         }
         let rpm: Vec<f64> = speeds.iter().map(|w| w * 30.0 / std::f64::consts::PI).collect();
         if !rpm.iter().any(|r| (r - m.speed_rpm).abs() < 0.5) {
-            return Err(ModelError::new(format!(
-                "measured data row {}: {} rpm is not a speed of this strip test",
-                i + 1,
-                m.speed_rpm
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::MeasuredData,
+                format!("measured data row {}: {} rpm is not a speed of this strip test", i + 1, m.speed_rpm),
+            )
             .help(format!(
                 "speeds: {} rpm (choose them with --speed)",
                 rpm.iter().map(|r| format!("{r:.0}")).collect::<Vec<_>>().join(", ")
@@ -655,34 +681,40 @@ fn assemble_series(
 /// `fmep = 2 pi n_R T / V_d`, n_R revolutions per cycle).
 pub fn read_measured(text: &str, name: &str, model: &Model) -> Result<Vec<MeasuredPoint>, ModelError> {
     let mut reader = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).from_reader(text.as_bytes());
-    let headers = reader.headers().map_err(|e| ModelError::new(format!("{name}: {e}")))?.clone();
+    let headers =
+        reader.headers().map_err(|e| ModelError::new(ModelErrorKind::MeasuredData, format!("{name}: {e}")))?.clone();
     let col = |h: &str| headers.iter().position(|x| x == h);
     let (Some(c_cfg), Some(c_speed)) = (col("configuration"), col("speed_rpm")) else {
-        return Err(ModelError::new(format!(
-            "{name}: the header must name `configuration` and `speed_rpm` (found: {})",
-            headers.iter().collect::<Vec<_>>().join(", ")
-        ))
+        return Err(ModelError::new(
+            ModelErrorKind::MeasuredData,
+            format!(
+                "{name}: the header must name `configuration` and `speed_rpm` (found: {})",
+                headers.iter().collect::<Vec<_>>().join(", ")
+            ),
+        )
         .help("e.g. `configuration,speed_rpm,fmep_bar` or `configuration,speed_rpm,torque_Nm`"));
     };
     let value_col = match (col("fmep_bar"), col("torque_Nm")) {
         (Some(c), None) => (c, false),
         (None, Some(c)) => (c, true),
         _ => {
-            return Err(ModelError::new(format!("{name}: give exactly one of the columns `fmep_bar` or `torque_Nm`"))
-                .help("e.g. `configuration,speed_rpm,fmep_bar`"))
+            return Err(ModelError::new(
+                ModelErrorKind::MeasuredData,
+                format!("{name}: give exactly one of the columns `fmep_bar` or `torque_Nm`"),
+            )
+            .help("e.g. `configuration,speed_rpm,fmep_bar`"))
         }
     };
     let to_fmep = 2.0 * std::f64::consts::PI * model.engine.revolutions_per_cycle() / model.engine.displacement() / 1e5;
     let mut out = Vec::new();
     for (i, rec) in reader.records().enumerate() {
         let line = i + 2;
-        let rec = rec.map_err(|e| ModelError::new(format!("{name}:{line}: {e}")))?;
+        let rec = rec.map_err(|e| ModelError::new(ModelErrorKind::MeasuredData, format!("{name}:{line}: {e}")))?;
         let num = |c: usize, what: &str| -> Result<f64, ModelError> {
             let t = rec.get(c).unwrap_or("");
-            t.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| ModelError::new(format!("{name}:{line}: `{t}` is not a number ({what})")))
+            t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
+                ModelError::new(ModelErrorKind::MeasuredData, format!("{name}:{line}: `{t}` is not a number ({what})"))
+            })
         };
         let speed = num(c_speed, "speed_rpm")?;
         let v = num(value_col.0, if value_col.1 { "torque_Nm" } else { "fmep_bar" })?;

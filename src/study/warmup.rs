@@ -28,7 +28,7 @@ use tribograph_components::block::{BlockSpec, OperatingPoint};
 use tribograph_components::blocks::oil_thermal::OilThermalSpec;
 
 use super::{run, RunError, RunResult};
-use crate::model::{Model, ModelError};
+use crate::model::{Model, ModelError, ModelErrorKind};
 use crate::report::{FileSet, WriteError};
 
 /// What to integrate.
@@ -109,7 +109,7 @@ struct Evaluation {
 /// Run a warm-up of `model` at `op`'s speed. The model must have exactly one `oil_thermal`
 /// block; its spec is restored when the study returns.
 pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -> Result<WarmupResult, WarmupError> {
-    let bad = |param: &str, what: String| ModelError::new(what).param(param);
+    let bad = |param: &str, what: String| ModelError::new(ModelErrorKind::InvalidValue, what).param(param);
     if !(settings.duration.is_finite() && settings.duration > 0.0) {
         return Err(bad("duration", format!("the duration must be positive, got {} s", settings.duration)).into());
     }
@@ -128,19 +128,25 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
         model.blocks.iter().enumerate().filter(|(_, b)| b.tag == "oil_thermal").map(|(i, _)| i).collect();
     let index = match thermal.as_slice() {
         [i] => *i,
-        [] => return Err(ModelError::new("a warm-up needs an `oil_thermal` block in the model")
-            .help(
-                "add one (`tribograph list oil_thermal`), connect `*.friction_power -> thermal.friction_power` and \
+        [] => return Err(ModelError::new(
+            ModelErrorKind::Study,
+            "a warm-up needs an `oil_thermal` block in the model",
+        )
+        .help(
+            "add one (`tribograph list oil_thermal`), connect `*.friction_power -> thermal.friction_power` and \
                      its `oil_temperature` to the film blocks",
-            )
-            .into()),
+        )
+        .into()),
         _ => {
             let names: Vec<&str> = thermal.iter().map(|&i| model.blocks[i].name.as_str()).collect();
-            return Err(ModelError::new(format!(
-                "a warm-up integrates one `oil_thermal` block, the model has {}: {}",
-                names.len(),
-                names.join(", ")
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Study,
+                format!(
+                    "a warm-up integrates one `oil_thermal` block, the model has {}: {}",
+                    names.len(),
+                    names.join(", ")
+                ),
+            )
             .into());
         }
     };
@@ -155,7 +161,7 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
         if let serde_yaml::Value::Mapping(m) = &mut v {
             m.remove("type");
         }
-        serde_yaml::from_value(v).map_err(|e| ModelError::new(e.to_string()).block(&name))?
+        serde_yaml::from_value(v).map_err(|e| ModelError::new(ModelErrorKind::Internal, e.to_string()).block(&name))?
     };
     let physics = typed.model().map_err(|e| model.build_error(&model.blocks[index], e))?;
     let start = settings.start_temperature.unwrap_or(physics.ambient_temperature);
@@ -175,7 +181,7 @@ fn spec_with(original: &serde_yaml::Value, oil: f64, structure: f64) -> Result<B
         m.insert("initial_oil_temperature".into(), oil.into());
         m.insert("initial_structure_temperature".into(), structure.into());
     }
-    serde_yaml::from_value(v).map_err(|e| ModelError::new(format!("oil_thermal spec: {e}")))
+    serde_yaml::from_value(v).map_err(|e| ModelError::new(ModelErrorKind::Internal, format!("oil_thermal spec: {e}")))
 }
 
 fn integrate(
@@ -197,9 +203,9 @@ fn integrate(
             error: Box::new(e),
         })?;
         let mean = |port: &str| -> Result<f64, WarmupError> {
-            let column = result
-                .column(&format!("{name}.{port}"))
-                .ok_or_else(|| ModelError::new(format!("block `{name}` has no output `{port}`")).block(name))?;
+            let column = result.column(&format!("{name}.{port}")).ok_or_else(|| {
+                ModelError::new(ModelErrorKind::Internal, format!("block `{name}` has no output `{port}`")).block(name)
+            })?;
             Ok(result.raw.signal_means[column.offset])
         };
         let rates = [mean("oil_temperature_rate")?, mean("structure_temperature_rate")?];
