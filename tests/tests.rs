@@ -1,6 +1,6 @@
 //! The integration tests of tribograph: one test binary, a module per area.
 //!
-//! - `model_errors`: bad input never panics; the CLI's exit code and stderr on a bad model;
+//! - `model_errors`: hostile YAML is rejected without a panic; the fixture is valid and documented;
 //! - `bad_models`: the models of `tests/bad_models/`, each with its error kind and diagnostic;
 //! - `simulation`: energy balance, convergence, determinism across thread counts, failures
 //!   that keep their partial results;
