@@ -1,5 +1,7 @@
 //! The one error a model load reports: what is wrong, where (file, line, column), which block
-//! and parameter, and what would be valid. Rendered by miette with the source line.
+//! and parameter, and what would be valid. Rendered by miette with the source line. Every error
+//! has a [`ModelErrorKind`], the cause a user made, for callers and tests that must tell errors
+//! apart without reading their text.
 
 use std::fmt;
 use std::sync::Arc;

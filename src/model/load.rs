@@ -498,6 +498,8 @@ impl Loader<'_> {
         Ok((base, dir.clone()))
     }
 
+    /// Expand one instance of `assemblies:`: `count` copies (default: one per cylinder) of the
+    /// assembly's blocks, named `{instance}{i}/{block}`, and of its connection lines.
     #[allow(clippy::too_many_arguments)]
     fn expand_assembly(
         &self,
@@ -509,48 +511,7 @@ impl Loader<'_> {
         out: &mut Vec<PendingBlock>,
         connections: &mut Vec<(String, Origin)>,
     ) -> Result<(), ModelError> {
-        let mut node = node.clone();
-        let mut asm_dir = dir.clone();
-        let count = match node.take("count") {
-            None => cylinders,
-            Some(c) => match c.kind {
-                NodeKind::Int(n) if (1..=MAX_INSTANCES).contains(&n) => n,
-                _ => {
-                    return Err(ModelError::new(ModelErrorKind::Count, "`count` must be an integer from 1 to 256")
-                        .block(instance)
-                        .at(&c.origin))
-                }
-            },
-        };
-        if let Some(reference) = node.take("from") {
-            let rtext = reference.as_str().ok_or_else(|| {
-                ModelError::new(ModelErrorKind::Library, "`from` is a path to an assembly file").at(&reference.origin)
-            })?;
-            let file = self.read_ref(rtext, dir, &reference.origin)?;
-            let base = self.parse(&file)?;
-            asm_dir = file.dir.clone();
-            for key in ["blocks", "connections"] {
-                if node.get(key).is_some() {
-                    return Err(ModelError::new(ModelErrorKind::UnknownKey, format!(
-                        "an assembly instance with `from:` takes its `{key}` from the file; change them with `overrides`"
-                    ))
-                    .at(&node.get(key).unwrap().origin));
-                }
-            }
-            if let Some(m) = base.as_map() {
-                for (k, v) in m {
-                    if !["assembly", "description", "source", "blocks", "connections"].contains(&k.as_str()) {
-                        return Err(ModelError::new(
-                            ModelErrorKind::UnknownKey,
-                            format!("unknown key `{k}` in an assembly file"),
-                        )
-                        .help("an assembly file has `assembly`, `description`, `source`, `blocks`, `connections`")
-                        .at(&v.origin));
-                    }
-                }
-            }
-            node = base;
-        }
+        let (node, asm_dir, count) = self.assembly_source(instance, node, dir, cylinders)?;
         let blocks_node = node.get("blocks").ok_or_else(|| {
             ModelError::new(ModelErrorKind::MissingKey, format!("assembly `{instance}` has no `blocks`"))
                 .at(&node.origin)
@@ -567,36 +528,63 @@ impl Loader<'_> {
                 self.expand_block(&full, bnode.clone(), &asm_dir, parameters, out)?;
             }
             if let Some(conns) = node.get("connections") {
-                let NodeKind::Seq(items) = &conns.kind else {
-                    return Err(ModelError::new(
-                        ModelErrorKind::Shape,
-                        "`connections` is a list of `from.port -> to.port` lines",
-                    )
-                    .at(&conns.origin));
-                };
-                for item in items {
-                    let text = item.as_str().ok_or_else(|| {
-                        ModelError::new(ModelErrorKind::Shape, "a connection is a text `block.port -> block.port`")
-                            .at(&item.origin)
-                    })?;
-                    let (from, to) = split_connection(text, &item.origin)?;
-                    let prefix = |end: &str| -> Result<String, ModelError> {
-                        let (b, p) = split_endpoint(end, &item.origin)?;
-                        if !local_names.contains(&b) {
-                            return Err(ModelError::new(
-                                ModelErrorKind::UnknownBlock,
-                                format!("assembly connection names `{b}`, which is not a block of the assembly"),
-                            )
-                            .help(format!("blocks of the assembly: {}", local_names.join(", ")))
-                            .at(&item.origin));
-                        }
-                        Ok(format!("{instance}{i}/{b}.{p}"))
-                    };
-                    connections.push((format!("{} -> {}", prefix(from)?, prefix(to)?), item.origin.clone()));
-                }
+                instance_connections(instance, i, conns, &local_names, connections)?;
             }
         }
         Ok(())
+    }
+
+    /// An assembly instance's `count` and its assembly: the instance's own `blocks` and
+    /// `connections`, or those of the assembly file its `from:` names (with the directory its
+    /// blocks' references resolve against).
+    fn assembly_source(
+        &self,
+        instance: &str,
+        node: &Node,
+        dir: &FileDir,
+        cylinders: i64,
+    ) -> Result<(Node, FileDir, i64), ModelError> {
+        let mut node = node.clone();
+        let count = match node.take("count") {
+            None => cylinders,
+            Some(c) => match c.kind {
+                NodeKind::Int(n) if (1..=MAX_INSTANCES).contains(&n) => n,
+                _ => {
+                    return Err(ModelError::new(ModelErrorKind::Count, "`count` must be an integer from 1 to 256")
+                        .block(instance)
+                        .at(&c.origin))
+                }
+            },
+        };
+        let Some(reference) = node.take("from") else {
+            return Ok((node, dir.clone(), count));
+        };
+        let rtext = reference.as_str().ok_or_else(|| {
+            ModelError::new(ModelErrorKind::Library, "`from` is a path to an assembly file").at(&reference.origin)
+        })?;
+        let file = self.read_ref(rtext, dir, &reference.origin)?;
+        let base = self.parse(&file)?;
+        for key in ["blocks", "connections"] {
+            if let Some(own) = node.get(key) {
+                let message = format!(
+                    "an assembly instance with `from:` takes its `{key}` from the file; change them with `overrides`"
+                );
+                return Err(ModelError::new(ModelErrorKind::UnknownKey, message).at(&own.origin));
+            }
+        }
+        if let Some(m) = base.as_map() {
+            for (k, v) in m {
+                if !["assembly", "description", "source", "blocks", "connections"].contains(&k.as_str()) {
+                    return Err(ModelError::new(
+                        ModelErrorKind::UnknownKey,
+                        format!("unknown key `{k}` in an assembly file"),
+                    )
+                    .help("an assembly file has `assembly`, `description`, `source`, `blocks`, `connections`")
+                    .at(&v.origin));
+                }
+            }
+        }
+        Ok((base, file.dir.clone(), count))
     }
 
     fn apply_override(
@@ -1253,6 +1241,41 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelErr
             .block("simulation")
             .param("max_cycles")
             .at(&at("max_cycles")));
+    }
+    Ok(())
+}
+
+/// The connection lines of instance `i` of assembly `instance`: each line of `conns` with
+/// both blocks (which must be blocks of the assembly, `local_names`) prefixed `{instance}{i}/`.
+fn instance_connections(
+    instance: &str,
+    i: i64,
+    conns: &Node,
+    local_names: &[&str],
+    connections: &mut Vec<(String, Origin)>,
+) -> Result<(), ModelError> {
+    let NodeKind::Seq(items) = &conns.kind else {
+        return Err(ModelError::new(ModelErrorKind::Shape, "`connections` is a list of `from.port -> to.port` lines")
+            .at(&conns.origin));
+    };
+    for item in items {
+        let text = item.as_str().ok_or_else(|| {
+            ModelError::new(ModelErrorKind::Shape, "a connection is a text `block.port -> block.port`").at(&item.origin)
+        })?;
+        let (from, to) = split_connection(text, &item.origin)?;
+        let prefix = |end: &str| -> Result<String, ModelError> {
+            let (b, p) = split_endpoint(end, &item.origin)?;
+            if !local_names.contains(&b) {
+                return Err(ModelError::new(
+                    ModelErrorKind::UnknownBlock,
+                    format!("assembly connection names `{b}`, which is not a block of the assembly"),
+                )
+                .help(format!("blocks of the assembly: {}", local_names.join(", ")))
+                .at(&item.origin));
+            }
+            Ok(format!("{instance}{i}/{b}.{p}"))
+        };
+        connections.push((format!("{} -> {}", prefix(from)?, prefix(to)?), item.origin.clone()));
     }
     Ok(())
 }
