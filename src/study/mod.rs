@@ -20,7 +20,7 @@ use tribograph_components::registry;
 
 use crate::graph;
 use crate::model::node::{Node, NodeKind, Origin};
-use crate::model::{Model, ModelEdit, ModelError};
+use crate::model::{Model, ModelEdit, ModelError, ModelErrorKind};
 use crate::sim::{RawRun, SimError, Simulator};
 
 /// The operating point as reported.
@@ -214,7 +214,10 @@ pub fn oil_swap(model: &Model, name: &str) -> Result<Option<ModelEdit>, ModelErr
     let defines_oil = |tag: &str| oil_types().any(|t| t.tag == tag);
     let Some(oil_block) = model.blocks.iter().find(|b| defines_oil(&b.tag)) else {
         let kinds: Vec<String> = oil_types().map(|t| format!("`{}`", t.tag)).collect();
-        return Err(ModelError::new(format!("--oil {name}: the model has no {} block to replace", kinds.join(" or "))));
+        return Err(ModelError::new(
+            ModelErrorKind::Edit,
+            format!("--oil {name}: the model has no {} block to replace", kinds.join(" or ")),
+        ));
     };
     let (oil_block, oil_tag) = (oil_block.name.clone(), oil_block.tag.clone());
     let o = Origin::CommandLine(format!("--oil {name}"));
@@ -239,7 +242,12 @@ pub fn check(model: &Model) -> Result<graph::Compiled, ModelError> {
 /// Run one operating point.
 pub fn run(model: &Model, op: OperatingPoint) -> Result<RunResult, RunError> {
     if !(op.speed > 0.0 && op.speed.is_finite()) {
-        return Err(ModelError::new(format!("speed must be positive, got {} rad/s", op.speed)).param("speed").into());
+        return Err(ModelError::new(
+            ModelErrorKind::InvalidValue,
+            format!("speed must be positive, got {} rad/s", op.speed),
+        )
+        .param("speed")
+        .into());
     }
     let built = model.build(op)?;
     let compiled = graph::compile(model, built.blocks, model.simulation.parallel_threshold_us)?;

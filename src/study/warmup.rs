@@ -29,7 +29,7 @@ use tribograph_components::blocks::oil_thermal::{self, OilThermalSpec};
 use tribograph_components::units::Temperature;
 
 use super::{run, RunError, RunResult};
-use crate::model::{Model, ModelError};
+use crate::model::{Model, ModelError, ModelErrorKind};
 use crate::report::{FileSet, WriteError};
 
 /// What to integrate.
@@ -110,7 +110,7 @@ struct Evaluation {
 /// Run a warm-up of `model` at `op`'s speed. The model must have exactly one `oil_thermal`
 /// block; its spec is restored when the study returns.
 pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -> Result<WarmupResult, WarmupError> {
-    let bad = |param: &str, what: String| ModelError::new(what).param(param);
+    let bad = |param: &str, what: String| ModelError::new(ModelErrorKind::InvalidValue, what).param(param);
     if !(settings.duration.is_finite() && settings.duration > 0.0) {
         return Err(bad("duration", format!("the duration must be positive, got {} s", settings.duration)).into());
     }
@@ -136,20 +136,26 @@ pub fn warmup(model: &mut Model, op: OperatingPoint, settings: WarmupSettings) -
     let index = match thermal.as_slice() {
         [i] => *i,
         [] => {
-            return Err(ModelError::new(format!("a warm-up needs an `{thermal_type}` block in the model"))
-                .help(format!(
+            return Err(ModelError::new(
+                ModelErrorKind::Study,
+                format!("a warm-up needs an `{thermal_type}` block in the model"),
+            )
+            .help(format!(
                 "add one (`tribograph list {thermal_type}`), connect `*.friction_power -> thermal.friction_power` and \
                      its `oil_temperature` to the film blocks"
             ))
-                .into())
+            .into())
         }
         _ => {
             let names: Vec<&str> = thermal.iter().map(|&i| model.blocks[i].name.as_str()).collect();
-            return Err(ModelError::new(format!(
-                "a warm-up integrates one `{thermal_type}` block, the model has {}: {}",
-                names.len(),
-                names.join(", ")
-            ))
+            return Err(ModelError::new(
+                ModelErrorKind::Study,
+                format!(
+                    "a warm-up integrates one `{thermal_type}` block, the model has {}: {}",
+                    names.len(),
+                    names.join(", ")
+                ),
+            )
             .into());
         }
     };
@@ -199,9 +205,9 @@ fn integrate(
         })?;
         let mean = |port: OutputPort| -> Result<f64, WarmupError> {
             let port = oil_thermal::PORTS.output(port).name;
-            let column = result
-                .column(&format!("{name}.{port}"))
-                .ok_or_else(|| ModelError::new(format!("block `{name}` has no output `{port}`")).block(name))?;
+            let column = result.column(&format!("{name}.{port}")).ok_or_else(|| {
+                ModelError::new(ModelErrorKind::Internal, format!("block `{name}` has no output `{port}`")).block(name)
+            })?;
             Ok(result.raw.signal_means[column.offset])
         };
         let rates = [mean(oil_thermal::OUT.oil_temperature_rate)?, mean(oil_thermal::OUT.structure_temperature_rate)?];
