@@ -240,3 +240,98 @@ impl BlockStepper {
         self.output_offsets[self.block.interface().output(port)]
     }
 }
+
+/// The outputs of one evaluation of every section of a block (see [`evaluate`]), read by typed
+/// port.
+pub(crate) struct Evaluated {
+    interface: crate::block::Interface,
+    offsets: Vec<usize>,
+    values: Vec<f64>,
+}
+
+#[allow(dead_code)] // Not every block test reads every form.
+impl Evaluated {
+    /// Every output value, in port order, vectors as two numbers.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+    /// Scalar output `port` (the first member of an array port).
+    pub fn get(&self, port: OutputPort) -> f64 {
+        self.values[self.offsets[self.interface.output(port)]]
+    }
+    /// Vector output `port`.
+    pub fn vector(&self, port: OutputPort) -> [f64; 2] {
+        let o = self.offsets[self.interface.output(port)];
+        [self.values[o], self.values[o + 1]]
+    }
+    /// Member `k` (from 1) of vector array output `port`.
+    pub fn vector_member(&self, port: OutputPort, k: usize) -> [f64; 2] {
+        let o = self.offsets[self.interface.output_member(port, k)];
+        [self.values[o], self.values[o + 1]]
+    }
+    /// The block's friction-power output.
+    pub fn friction_power(&self) -> f64 {
+        let i = self.interface.friction_outputs();
+        assert_eq!(i.len(), 1, "one friction-power output");
+        self.values[self.offsets[i[0]]]
+    }
+    /// The outputs by port name, vectors as `name.x` and `name.y` (for tests that compare many
+    /// outputs at once).
+    pub fn by_name(&self) -> std::collections::HashMap<String, f64> {
+        let mut named = std::collections::HashMap::new();
+        for (p, &o) in self.interface.outputs.iter().zip(&self.offsets) {
+            if p.quantity.width() == 2 {
+                named.insert(format!("{}.x", p.name), self.values[o]);
+                named.insert(format!("{}.y", p.name), self.values[o + 1]);
+            } else {
+                named.insert(p.name.clone(), self.values[o]);
+            }
+        }
+        named
+    }
+}
+
+/// A step context at `op`: time `time`, crank angle 0 of a 720 deg cycle, 0.5 deg steps of
+/// `step_time` s, the first step of the first cycle.
+pub(crate) fn step_context(op: OperatingPoint, time: f64, step_time: f64) -> StepContext {
+    StepContext {
+        time,
+        crank_angle: 0.0,
+        cycle_angle: 4.0 * std::f64::consts::PI,
+        step_angle: 0.5f64.to_radians(),
+        step_time,
+        cycle: 0,
+        step: 0,
+        operating_point: op,
+    }
+}
+
+/// Compute every section once at `ctx` with states `x` and `inputs` (in port order, vectors as
+/// two numbers).
+pub(crate) fn evaluate(
+    block: &mut dyn Block,
+    ctx: &StepContext,
+    x: &[f64],
+    inputs: &[f64],
+) -> Result<Evaluated, crate::block::BlockError> {
+    let interface = block.interface().clone();
+    let input_offsets = offsets(interface.inputs.iter().map(|p| p.quantity.width()));
+    let n_inputs: usize = interface.inputs.iter().map(|p| p.quantity.width()).sum();
+    assert_eq!(n_inputs, inputs.len(), "inputs in port order, vectors as two numbers");
+    let output_offsets = offsets(interface.outputs.iter().map(|p| p.quantity.width()));
+    let mut values = vec![f64::NAN; interface.outputs.iter().map(|p| p.quantity.width()).sum()];
+    for s in 0..interface.sections.len() {
+        let mut outputs = Outputs::new(&mut values, &output_offsets);
+        block.compute(s, ctx, x, Inputs::new(inputs, &input_offsets), &mut outputs)?;
+    }
+    Ok(Evaluated { interface, offsets: output_offsets, values })
+}
+
+/// [`evaluate`] a stateless block at `op` ([`step_context`] at time 0, 1e-4 s steps).
+pub(crate) fn evaluate_at(
+    block: &mut dyn Block,
+    op: OperatingPoint,
+    inputs: &[f64],
+) -> Result<Evaluated, crate::block::BlockError> {
+    evaluate(block, &step_context(op, 0.0, 1e-4), &[], inputs)
+}

@@ -2,6 +2,7 @@
 //! function states its form and source (reference prefix and equation number).
 
 pub mod asperity;
+pub mod beam;
 pub mod cam;
 pub mod contact;
 pub mod cylinder_pressure;

@@ -10,16 +10,12 @@
 //! crank_speed`. A polynomial that turns negative at some speed is clamped to 0 there, with a
 //! warning; an accessory at rest takes no power. Default group `auxiliaries`.
 
-use schemars::{JsonSchema, Schema, SchemaGenerator};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::pumps::{check_drive, crank_speed, drag_torque, table_param, WarnOnce};
-use crate::block::BlockType;
-use crate::block::{
-    show, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-    Outputs, Quantity, StepContext,
-};
-use crate::physics::pumps::{drive_input_power, polynomial};
+use super::driven::{self, one, table_param, Drive, Driven, DrivenPorts, Shaft, ShaftLoad, WarnOnce};
+use crate::block::{show, Block, BlockError, BlockSpec, BlockType, BlockWarning, BuildContext, BuildError, Quantity};
+use crate::physics::pumps::polynomial;
 use crate::physics::tables2d::Table1d;
 use crate::units::{AngularVelocity, Power, Ratio};
 
@@ -111,10 +107,6 @@ pub struct AccessorySpec {
     pub power_table: Option<PowerTableSpec>,
 }
 
-fn one() -> Ratio {
-    Ratio(1.0)
-}
-
 crate::ports! {
     inputs {
         crank_speed: input(Quantity::AngularVelocity, "crankshaft speed, rad/s (the accessory turns at drive_ratio times it)"),
@@ -128,22 +120,15 @@ crate::ports! {
 }
 
 /// Catalogue entry.
-pub const TYPE: BlockType = BlockType {
-    tag: "accessory",
-    summary: "Belt- or gear-driven accessory (alternator, fan, compressor, balance shaft): power from a speed polynomial or table",
-    sources: "supplier data or fits in the accessory's own speed (000 ch 6: accessory losses come from producers' data)",
-    fidelities: &[],
-    default_group: Some(FrictionGroup::Auxiliaries),
-    ports: PORTS,
-    example: "type: accessory\nkind: alternator\ndrive_ratio: 2.8\ndrive_efficiency: 0.95\npower_table:\n  \
-              speeds: [1500 rpm, 4000 rpm, 8000 rpm]\n  powers: [150 W, 300 W, 600 W]\n",
-    schema,
-    roles: crate::block::Roles::PLAIN,
-};
-
-fn schema(g: &mut SchemaGenerator) -> Schema {
-    <AccessorySpec as JsonSchema>::json_schema(g)
-}
+pub const TYPE: BlockType = driven::block_type(
+    "accessory",
+    "Belt- or gear-driven accessory (alternator, fan, compressor, balance shaft): power from a speed polynomial or table",
+    "supplier data or fits in the accessory's own speed (000 ch 6: accessory losses come from producers' data)",
+    PORTS,
+    "type: accessory\nkind: alternator\ndrive_ratio: 2.8\ndrive_efficiency: 0.95\npower_table:\n  \
+     speeds: [1500 rpm, 4000 rpm, 8000 rpm]\n  powers: [150 W, 300 W, 600 W]\n",
+    driven::schema::<AccessorySpec>,
+);
 
 /// The shaft power law of a built accessory.
 #[derive(Clone, Debug)]
@@ -155,7 +140,7 @@ enum PowerLaw {
 #[typetag::serde(name = "accessory")]
 impl BlockSpec for AccessorySpec {
     fn build(&self, _ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
-        let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
+        let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
         let law = match (&self.power_polynomial, &self.power_table) {
             (Some(p), None) => {
                 if p.coefficients.is_empty() {
@@ -201,41 +186,23 @@ impl BlockSpec for AccessorySpec {
                 ))
             }
         };
-        let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
-        Ok(Box::new(Accessory {
-            law,
-            drive_ratio,
-            drive_efficiency,
-            range_warning: WarnOnce::default(),
-            negative_warning: WarnOnce::default(),
-            in_crank_speed: interface.input_named("crank_speed"),
-            out_friction_power: interface.output_named("friction_power"),
-            out_drag_torque: interface.output_named("drag_torque"),
-            out_accessory_speed: interface.output_named("accessory_speed"),
-            out_accessory_power: interface.output_named("accessory_power"),
-            interface,
-        }))
+        Ok(Driven::boxed(
+            drive,
+            Accessory { law, range_warning: WarnOnce::default(), negative_warning: WarnOnce::default() },
+        ))
     }
 }
 
-/// The built accessory.
+/// The shaft-power model of a built accessory.
 struct Accessory {
-    interface: Interface,
     law: PowerLaw,
-    drive_ratio: f64,
-    drive_efficiency: f64,
     range_warning: WarnOnce,
     negative_warning: WarnOnce,
-    in_crank_speed: usize,
-    out_friction_power: usize,
-    out_drag_torque: usize,
-    out_accessory_speed: usize,
-    out_accessory_power: usize,
 }
 
 impl Accessory {
     /// Shaft power (W, >= 0) at accessory speed `speed` (rad/s; its magnitude is used).
-    fn shaft_power(&mut self, speed: f64) -> f64 {
+    fn power_at(&mut self, speed: f64) -> f64 {
         let n = speed.abs();
         if n == 0.0 {
             return 0.0;
@@ -276,32 +243,19 @@ impl Accessory {
     }
 }
 
-impl Block for Accessory {
-    fn interface(&self) -> &Interface {
-        &self.interface
-    }
+impl ShaftLoad for Accessory {
+    const PORTS: DrivenPorts = DrivenPorts {
+        table: PORTS,
+        crank_speed: IN.crank_speed,
+        friction_power: OUT.friction_power,
+        drag_torque: OUT.drag_torque,
+        speed: OUT.accessory_speed,
+    };
 
-    fn default_group(&self) -> Option<FrictionGroup> {
-        Some(FrictionGroup::Auxiliaries)
-    }
-
-    fn compute(
-        &mut self,
-        _section: usize,
-        _ctx: &StepContext,
-        _x: &[f64],
-        inputs: Inputs<'_>,
-        outputs: &mut Outputs<'_>,
-    ) -> Result<(), BlockError> {
-        let crank = crank_speed(&inputs, self.in_crank_speed)?;
-        let accessory_speed = self.drive_ratio * crank;
-        let shaft_power = self.shaft_power(accessory_speed);
-        let friction_power = drive_input_power(shaft_power, self.drive_efficiency);
-        outputs.set(self.out_friction_power, friction_power);
-        outputs.set(self.out_drag_torque, drag_torque(friction_power, crank)?);
-        outputs.set(self.out_accessory_speed, accessory_speed);
-        outputs.set(self.out_accessory_power, shaft_power);
-        Ok(())
+    fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+        let shaft_power = self.power_at(shaft.speed);
+        shaft.set(OUT.accessory_power, shaft_power);
+        Ok(shaft_power)
     }
 
     fn take_warnings(&mut self) -> Vec<BlockWarning> {
@@ -314,56 +268,55 @@ impl Block for Accessory {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::block::EngineMode;
-    use crate::blocks::pumps::tests::{
-        build, build_err, check_catalogue, check_energy, evaluate, operating_point, output, rpm,
-    };
+    use crate::blocks::driven::tests::{check_catalogue, check_energy, rel, rpm};
+    use crate::test_support::{evaluate_at, operating_point, Evaluated, TestBuild};
 
-    fn rel(a: f64, b: f64) -> f64 {
-        (a - b).abs() / b.abs()
+    const P: DrivenPorts = <Accessory as ShaftLoad>::PORTS;
+
+    /// Evaluate at crank speed `crank` (rad/s).
+    fn at(block: &mut Box<dyn Block>, crank: f64) -> Evaluated {
+        evaluate_at(block.as_mut(), operating_point(crank), &[crank]).unwrap()
     }
 
     #[test]
     fn example_builds_runs_and_round_trips() {
-        check_catalogue(&TYPE);
+        check_catalogue(&TYPE, &P, &TestBuild::new(TYPE.example), operating_point(rpm(2000.0)));
     }
 
     #[test]
     fn table_interpolates_in_accessory_speed_through_the_drive() {
-        let mut alternator = build(TYPE.example).unwrap();
-        let op = operating_point(EngineMode::Fired, 1.0);
+        let mut alternator = TestBuild::new(TYPE.example).build();
         // Crank 1000 rpm * 2.8 = 2800 rpm at the alternator, between (1500 rpm, 150 W) and
         // (4000 rpm, 300 W): 150 + 150 * 1300 / 2500 = 228 W; the crankshaft supplies
         // 228 / 0.95 = 240 W, a drag torque of 240 / 104.720 = 2.29183 N.m.
-        let v = evaluate(alternator.as_mut(), op, &[rpm(1000.0)]).unwrap();
-        check_energy(alternator.as_ref(), &v, rpm(1000.0));
-        assert!(rel(output(alternator.as_ref(), &v, "accessory_speed"), rpm(2800.0)) < 1e-14);
-        assert!(rel(output(alternator.as_ref(), &v, "accessory_power"), 228.0) < 1e-12);
-        assert!(rel(output(alternator.as_ref(), &v, "friction_power"), 240.0) < 1e-12);
-        assert!(rel(output(alternator.as_ref(), &v, "drag_torque"), 2.291831) < 1e-6);
+        let v = at(&mut alternator, rpm(1000.0));
+        check_energy(&v, &P, rpm(1000.0));
+        assert!(rel(v.get(OUT.accessory_speed), rpm(2800.0)) < 1e-14);
+        assert!(rel(v.get(OUT.accessory_power), 228.0) < 1e-12);
+        assert!(rel(v.get(OUT.friction_power), 240.0) < 1e-12);
+        assert!(rel(v.get(OUT.drag_torque), 2.291831) < 1e-6);
         assert!(alternator.take_warnings().is_empty());
     }
 
     #[test]
     fn table_clamps_outside_its_range_and_warns_once() {
-        let mut alternator = build(TYPE.example).unwrap();
-        let op = operating_point(EngineMode::Fired, 1.0);
+        let mut alternator = TestBuild::new(TYPE.example).build();
         // Crank 4000 rpm: 11200 rpm at the alternator, above the table's 8000 rpm: 600 W.
-        let v = evaluate(alternator.as_mut(), op, &[rpm(4000.0)]).unwrap();
-        check_energy(alternator.as_ref(), &v, rpm(4000.0));
-        assert_eq!(output(alternator.as_ref(), &v, "accessory_power"), 600.0);
+        let v = at(&mut alternator, rpm(4000.0));
+        check_energy(&v, &P, rpm(4000.0));
+        assert_eq!(v.get(OUT.accessory_power), 600.0);
         // Crank 300 rpm: 840 rpm, below 1500 rpm: 150 W.
-        let v = evaluate(alternator.as_mut(), op, &[rpm(300.0)]).unwrap();
-        assert_eq!(output(alternator.as_ref(), &v, "accessory_power"), 150.0);
+        let v = at(&mut alternator, rpm(300.0));
+        assert_eq!(v.get(OUT.accessory_power), 150.0);
         let w = alternator.take_warnings();
         assert_eq!(w.len(), 1, "{w:?}");
         assert!(w[0].message.contains("11200 rpm") && w[0].message.contains("1500-8000 rpm"), "{}", w[0].message);
-        evaluate(alternator.as_mut(), op, &[rpm(5000.0)]).unwrap();
+        at(&mut alternator, rpm(5000.0));
         assert!(alternator.take_warnings().is_empty());
         // At rest: no power, no drag, no warning.
-        let v = evaluate(alternator.as_mut(), op, &[0.0]).unwrap();
+        let v = at(&mut alternator, 0.0);
         assert_eq!(
-            (output(alternator.as_ref(), &v, "friction_power"), output(alternator.as_ref(), &v, "drag_torque")),
+            (v.get(OUT.friction_power), v.get(OUT.drag_torque)),
             (0.0, 0.0)
         );
     }
@@ -374,12 +327,11 @@ mod tests {
         // 50 + 0.02 * 3000 + 1e-5 * 3000^2 = 50 + 60 + 90 = 200 W at the shaft, 200 / 0.8 = 250 W.
         let yaml = "type: accessory\nkind: balance_shaft\ndrive_ratio: 2\ndrive_efficiency: 0.8\n\
                     power_polynomial:\n  speed_unit: rpm\n  coefficients: [50, 0.02, 1.0e-5]\n";
-        let mut shaft = build(yaml).unwrap();
-        let op = operating_point(EngineMode::Motored, 1.0);
-        let v = evaluate(shaft.as_mut(), op, &[rpm(1500.0)]).unwrap();
-        check_energy(shaft.as_ref(), &v, rpm(1500.0));
-        assert!(rel(output(shaft.as_ref(), &v, "accessory_power"), 200.0) < 1e-12);
-        assert!(rel(output(shaft.as_ref(), &v, "friction_power"), 250.0) < 1e-12);
+        let mut shaft = TestBuild::new(yaml).build();
+        let v = at(&mut shaft, rpm(1500.0));
+        check_energy(&v, &P, rpm(1500.0));
+        assert!(rel(v.get(OUT.accessory_power), 200.0) < 1e-12);
+        assert!(rel(v.get(OUT.friction_power), 250.0) < 1e-12);
         // The same polynomial written per rad/s: a_k (60 / 2 pi)^k.
         let c = 60.0 / (2.0 * std::f64::consts::PI);
         let yaml_si = format!(
@@ -388,15 +340,15 @@ mod tests {
             0.02 * c,
             1e-5 * c * c
         );
-        let mut same = build(&yaml_si).unwrap();
-        let v2 = evaluate(same.as_mut(), op, &[rpm(1500.0)]).unwrap();
-        assert!(rel(output(same.as_ref(), &v2, "friction_power"), 250.0) < 1e-12);
+        let mut same = TestBuild::new(&yaml_si).build();
+        let v2 = at(&mut same, rpm(1500.0));
+        assert!(rel(v2.get(OUT.friction_power), 250.0) < 1e-12);
         // rev/s: 3000 rpm = 50 rev/s; 10 + 2 * 50 = 110 W.
         let yaml_rps =
             "type: accessory\ndrive_ratio: 2\npower_polynomial:\n  speed_unit: rev/s\n  coefficients: [10, 2]\n";
-        let mut rps = build(yaml_rps).unwrap();
-        let v3 = evaluate(rps.as_mut(), op, &[rpm(1500.0)]).unwrap();
-        assert!(rel(output(rps.as_ref(), &v3, "friction_power"), 110.0) < 1e-12);
+        let mut rps = TestBuild::new(yaml_rps).build();
+        let v3 = at(&mut rps, rpm(1500.0));
+        assert!(rel(v3.get(OUT.friction_power), 110.0) < 1e-12);
     }
 
     #[test]
@@ -404,40 +356,39 @@ mod tests {
         // 100 - 0.05 n is negative above 2000 rpm: 100 - 0.05 * 3000 = -50 -> 0 W.
         let yaml =
             "type: accessory\ndrive_ratio: 1\npower_polynomial:\n  speed_unit: rpm\n  coefficients: [100, -0.05]\n";
-        let mut fan = build(yaml).unwrap();
-        let op = operating_point(EngineMode::Motored, 1.0);
-        let v = evaluate(fan.as_mut(), op, &[rpm(3000.0)]).unwrap();
-        check_energy(fan.as_ref(), &v, rpm(3000.0));
-        assert_eq!(output(fan.as_ref(), &v, "friction_power"), 0.0);
+        let mut fan = TestBuild::new(yaml).build();
+        let v = at(&mut fan, rpm(3000.0));
+        check_energy(&v, &P, rpm(3000.0));
+        assert_eq!(v.get(OUT.friction_power), 0.0);
         let w = fan.take_warnings();
         assert_eq!(w.len(), 1);
         assert!(w[0].message.contains("-50 W"), "{}", w[0].message);
-        let v = evaluate(fan.as_mut(), op, &[rpm(1000.0)]).unwrap();
-        assert!(rel(output(fan.as_ref(), &v, "friction_power"), 50.0) < 1e-12);
+        let v = at(&mut fan, rpm(1000.0));
+        assert!(rel(v.get(OUT.friction_power), 50.0) < 1e-12);
         assert!(fan.take_warnings().is_empty());
     }
 
     #[test]
     fn bad_specs_name_the_parameter() {
-        let e = build_err(&TYPE.example.replace("[1500 rpm, 4000 rpm, 8000 rpm]", "[1500 rpm, 8000 rpm, 4000 rpm]"));
+        let e = TestBuild::new(&TYPE.example.replace("[1500 rpm, 4000 rpm, 8000 rpm]", "[1500 rpm, 8000 rpm, 4000 rpm]")).error();
         assert_eq!(e.param.as_deref(), Some("power_table.speeds"));
         assert!(e.message.contains("increase strictly"), "{}", e.message);
-        let e = build_err(&TYPE.example.replace("[150 W, 300 W, 600 W]", "[150 W, 300 W]"));
+        let e = TestBuild::new(&TYPE.example.replace("[150 W, 300 W, 600 W]", "[150 W, 300 W]")).error();
         assert_eq!(e.param.as_deref(), Some("power_table.powers"));
-        let e = build_err(&TYPE.example.replace("150 W", "-150 W"));
+        let e = TestBuild::new(&TYPE.example.replace("150 W", "-150 W")).error();
         assert_eq!(e.param.as_deref(), Some("power_table.powers"));
-        let e = build_err(&TYPE.example.replace("[1500 rpm,", "[-1500 rpm,"));
+        let e = TestBuild::new(&TYPE.example.replace("[1500 rpm,", "[-1500 rpm,")).error();
         assert_eq!(e.param.as_deref(), Some("power_table.speeds"));
-        let e = build_err(&TYPE.example.replace("drive_ratio: 2.8", "drive_ratio: -2.8"));
+        let e = TestBuild::new(&TYPE.example.replace("drive_ratio: 2.8", "drive_ratio: -2.8")).error();
         assert_eq!(e.param.as_deref(), Some("drive_ratio"));
-        let e = build_err(&TYPE.example.replace("drive_efficiency: 0.95", "drive_efficiency: 0"));
+        let e = TestBuild::new(&TYPE.example.replace("drive_efficiency: 0.95", "drive_efficiency: 0")).error();
         assert_eq!(e.param.as_deref(), Some("drive_efficiency"));
-        let e = build_err(&format!("{}power_polynomial:\n  speed_unit: rpm\n  coefficients: [1]\n", TYPE.example));
+        let e = TestBuild::new(&format!("{}power_polynomial:\n  speed_unit: rpm\n  coefficients: [1]\n", TYPE.example)).error();
         assert!(e.message.contains("both"), "{}", e.message);
-        let e = build_err("type: accessory\ndrive_ratio: 1\n");
+        let e = TestBuild::new("type: accessory\ndrive_ratio: 1\n").error();
         assert!(e.valid.as_deref().unwrap_or("").contains("exactly one"), "{e:?}");
         let e =
-            build_err("type: accessory\ndrive_ratio: 1\npower_polynomial:\n  speed_unit: rpm\n  coefficients: []\n");
+            TestBuild::new("type: accessory\ndrive_ratio: 1\npower_polynomial:\n  speed_unit: rpm\n  coefficients: []\n").error();
         assert_eq!(e.param.as_deref(), Some("power_polynomial.coefficients"));
         // The drive ratio is required: the table is in the accessory's own speed.
         let err = serde_yaml::from_str::<Box<dyn BlockSpec>>(

@@ -35,7 +35,7 @@ use crate::block::{
     require_positive, require_range, show, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup,
     Inputs, Interface, OutputPhase, Outputs, Quantity, StepContext,
 };
-use crate::blocks::crankshaft::lever_split;
+use crate::physics::beam::lever_split;
 use crate::units::{Angle, Length, Ratio};
 
 fn default_drive_ratio() -> Ratio {
@@ -157,37 +157,32 @@ impl BlockSpec for CamshaftSpec {
             }
         };
         let (n_bearings, n_lobes) = (bearings.len(), lobes.len());
-        let mut interface = Interface::from_table_named(&PORTS, |name| match name {
-            "lobe_load" => n_lobes,
-            "bearing_load" => n_bearings,
-            _ => 0,
-        })
-        .section_named("kinematics", &["cam_angle", "cam_speed"], &["crank_speed", "crank_angle"])
-        .section_named(
-            "loads",
-            &["friction_power", "drag_torque", "total_cam_torque"],
-            &["cam_torque", "crank_speed"],
-        );
+        let mut interface =
+            Interface::with_arrays(&PORTS, &[(IN.lobe_load.into(), n_lobes), (OUT.bearing_load.into(), n_bearings)])
+                .section("kinematics", &[OUT.cam_angle, OUT.cam_speed], &[IN.crank_speed, IN.crank_angle])
+                .section(
+                    "loads",
+                    &[OUT.friction_power, OUT.drag_torque, OUT.total_cam_torque],
+                    &[IN.cam_torque, IN.crank_speed],
+                );
         if n_bearings > 0 {
-            interface = interface.section_named("bearings", &["bearing_load[]"], &["lobe_load[]"]);
+            interface = interface.section("bearings", &[OUT.bearing_load], &[IN.lobe_load]);
         }
-        let in_lobe_load: Vec<usize> =
-            (1..=n_lobes).map(|k| interface.input_named(&format!("lobe_load[{k}]"))).collect();
-        let out_bearing_load: Vec<usize> =
-            (1..=n_bearings).map(|j| interface.output_named(&format!("bearing_load[{j}]"))).collect();
+        let in_lobe_load: Vec<usize> = interface.input_members(IN.lobe_load).collect();
+        let out_bearing_load: Vec<usize> = interface.output_members(OUT.bearing_load).collect();
         let shares: Vec<[(usize, f64); 2]> = lobes.iter().map(|&z| lever_split(&bearings, z)).collect();
         Ok(Box::new(Camshaft {
             ratio,
             efficiency,
             phase,
-            in_crank_speed: interface.input_named("crank_speed"),
-            in_crank_angle: interface.input_named("crank_angle"),
-            in_cam_torque: interface.input_named("cam_torque"),
-            out_cam_angle: interface.output_named("cam_angle"),
-            out_cam_speed: interface.output_named("cam_speed"),
-            out_friction_power: interface.output_named("friction_power"),
-            out_drag_torque: interface.output_named("drag_torque"),
-            out_total_cam_torque: interface.output_named("total_cam_torque"),
+            in_crank_speed: interface.input(IN.crank_speed),
+            in_crank_angle: interface.input(IN.crank_angle),
+            in_cam_torque: interface.input(IN.cam_torque),
+            out_cam_angle: interface.output(OUT.cam_angle),
+            out_cam_speed: interface.output(OUT.cam_speed),
+            out_friction_power: interface.output(OUT.friction_power),
+            out_drag_torque: interface.output(OUT.drag_torque),
+            out_total_cam_torque: interface.output(OUT.total_cam_torque),
             in_lobe_load,
             out_bearing_load,
             shares,
@@ -293,28 +288,17 @@ impl Block for Camshaft {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::blocks::journal_bearing::tests::{run, step};
-    use crate::physics::oil::Oil;
-    use std::sync::Arc;
+    use crate::test_support::{evaluate_at, operating_point, Evaluated, TestBuild};
 
-    fn build(yaml: &str, strokes: u32) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-        let oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "cams",
-            operating_point: crate::blocks::journal_bearing::tests::operating_point(200.0),
-            strokes,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx)
+    /// Compute every section at crank speed `crank_speed` with `inputs` in port order.
+    fn run(b: &mut dyn Block, crank_speed: f64, inputs: &[f64]) -> Evaluated {
+        evaluate_at(b, operating_point(crank_speed), inputs).unwrap()
     }
 
     #[test]
     fn lobe_loads_split_between_the_bearings_by_the_lever_rule() {
         let yaml = "type: camshaft\nbearings: { bearing_positions: [0 mm, 100 mm, 200 mm], lobe_positions: [25 mm, 150 mm, 250 mm] }\n";
-        let mut b = build(yaml, 4).unwrap();
+        let mut b = TestBuild::new(yaml).build();
         assert_eq!(b.interface().sections.len(), 3);
         // inputs: crank_speed, crank_angle, cam_torque, lobe_load[1..3] (vectors)
         let f = [[100.0, -1000.0], [0.0, -2000.0], [50.0, -400.0]];
@@ -322,9 +306,8 @@ mod tests {
         for v in f {
             inputs.extend(v);
         }
-        let out = run(b.as_mut(), &step(200.0), &inputs);
-        // outputs: cam_angle, cam_speed, friction_power, drag_torque, total_cam_torque, bearing_load[1..3]
-        let load = |j: usize| [out[5 + 2 * j], out[6 + 2 * j]];
+        let out = run(b.as_mut(), 200.0, &inputs);
+        let load = |j: usize| out.vector_member(OUT.bearing_load, j + 1);
         // Lobe 1 at a quarter of span 1, lobe 2 mid span 2, lobe 3 beyond the last bearing.
         let expected = [
             [0.75 * f[0][0], 0.75 * f[0][1]],
@@ -336,41 +319,41 @@ mod tests {
                 assert!((load(j)[c] - expected[j][c]).abs() < 1e-9, "bearing {j}: {:?} vs {:?}", load(j), expected[j]);
             }
         }
-        let err = build("type: camshaft\nbearings: { bearing_positions: [1 mm, 0 mm], lobe_positions: [0 mm] }\n", 4)
-            .err()
-            .unwrap();
+        let err =
+            TestBuild::new("type: camshaft\nbearings: { bearing_positions: [1 mm, 0 mm], lobe_positions: [0 mm] }\n")
+                .error();
         assert_eq!(err.param.as_deref(), Some("bearings.bearing_positions"));
     }
 
     #[test]
     fn example_kinematics_and_sections() {
-        let mut b = build(TYPE.example, 4).unwrap();
+        let mut b = TestBuild::new(TYPE.example).build();
         assert_eq!(b.default_group(), Some(FrictionGroup::Valvetrain));
         let iface = b.interface().clone();
         assert_eq!(iface.sections.len(), 2);
         // The cam angle does not wait for the cam torque: no algebraic loop with the valves.
-        assert!(!iface.sections[0].reads.contains(&iface.input_named("cam_torque")));
+        assert!(!iface.sections[0].reads.contains(&iface.input(IN.cam_torque)));
         // inputs: crank_speed, crank_angle, cam_torque
-        let out = run(b.as_mut(), &step(200.0), &[200.0, 3.0 * PI, 12.0]);
-        assert!((out[0] - 1.5 * PI).abs() < 1e-15);
-        assert_eq!(out[1], 100.0);
-        assert_eq!(out[2], 0.0);
-        assert_eq!(out[3], 6.0);
-        assert_eq!(out[4], 12.0);
+        let out = run(b.as_mut(), 200.0, &[200.0, 3.0 * PI, 12.0]);
+        assert!((out.get(OUT.cam_angle) - 1.5 * PI).abs() < 1e-15);
+        assert_eq!(out.get(OUT.cam_speed), 100.0);
+        assert_eq!(out.get(OUT.friction_power), 0.0);
+        assert_eq!(out.get(OUT.drag_torque), 6.0);
+        assert_eq!(out.get(OUT.total_cam_torque), 12.0);
         // The angle wraps into [0, 2 pi).
-        let out = run(b.as_mut(), &step(200.0), &[200.0, 4.0 * PI - 1e-12, 0.0]);
-        assert!(out[0] < 2.0 * PI && out[0] >= 0.0);
+        let out = run(b.as_mut(), 200.0, &[200.0, 4.0 * PI - 1e-12, 0.0]);
+        assert!(out.get(OUT.cam_angle) < 2.0 * PI && out.get(OUT.cam_angle) >= 0.0);
     }
 
     #[test]
     fn drive_losses_conserve_energy() {
         let mut b =
-            build("type: camshaft\ndrive_ratio: 0.5\ndrive_efficiency: 0.98\nphase_offset: 10 deg\n", 4).unwrap();
+            TestBuild::new("type: camshaft\ndrive_ratio: 0.5\ndrive_efficiency: 0.98\nphase_offset: 10 deg\n").build();
         let crank_speed = 300.0;
         for cam_torque in [15.0, -8.0, 0.0] {
-            let out = run(b.as_mut(), &step(crank_speed), &[crank_speed, 0.0, cam_torque]);
-            assert!((out[0] - 10f64.to_radians()).abs() < 1e-15);
-            let (loss, drag) = (out[2], out[3]);
+            let out = run(b.as_mut(), crank_speed, &[crank_speed, 0.0, cam_torque]);
+            assert!((out.get(OUT.cam_angle) - 10f64.to_radians()).abs() < 1e-15);
+            let (loss, drag) = (out.get(OUT.friction_power), out.get(OUT.drag_torque));
             assert!(loss >= 0.0);
             // Power in at the crank = power to the valves + loss.
             assert!((drag * crank_speed - (cam_torque * 150.0 + loss)).abs() < 1e-9, "{cam_torque}");
@@ -382,15 +365,15 @@ mod tests {
 
     #[test]
     fn rejects_bad_parameters() {
-        let e = build("type: camshaft\ndrive_ratio: 0.3\n", 4).err().unwrap();
+        let e = TestBuild::new("type: camshaft\ndrive_ratio: 0.3\n").strokes(4).error();
         assert_eq!(e.param.as_deref(), Some("drive_ratio"));
-        assert!(build("type: camshaft\ndrive_ratio: 1\n", 2).is_ok());
-        assert!(build("type: camshaft\ndrive_ratio: 1\n", 4).is_ok());
-        let e = build("type: camshaft\ndrive_ratio: -0.5\n", 4).err().unwrap();
+        assert!(TestBuild::new("type: camshaft\ndrive_ratio: 1\n").strokes(2).try_build().is_ok());
+        assert!(TestBuild::new("type: camshaft\ndrive_ratio: 1\n").strokes(4).try_build().is_ok());
+        let e = TestBuild::new("type: camshaft\ndrive_ratio: -0.5\n").strokes(4).error();
         assert_eq!(e.param.as_deref(), Some("drive_ratio"));
-        let e = build("type: camshaft\ndrive_efficiency: 1.2\n", 4).err().unwrap();
+        let e = TestBuild::new("type: camshaft\ndrive_efficiency: 1.2\n").strokes(4).error();
         assert_eq!(e.param.as_deref(), Some("drive_efficiency"));
-        let e = build("type: camshaft\ndrive_efficiency: 0\n", 4).err().unwrap();
+        let e = TestBuild::new("type: camshaft\ndrive_efficiency: 0\n").strokes(4).error();
         assert_eq!(e.param.as_deref(), Some("drive_efficiency"));
         assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>("type: camshaft\nratio: 0.5\n").is_err());
     }

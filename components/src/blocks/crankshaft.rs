@@ -37,6 +37,7 @@ use crate::block::{
     require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
     OutputPhase, Outputs, Quantity, StepContext,
 };
+use crate::physics::beam::lever_split;
 use crate::units::{Angle, Length, MassRadius};
 
 /// Cylinder arrangement.
@@ -194,22 +195,6 @@ pub fn even_firing_offsets(firing_order: &[u32], cycle: f64) -> Vec<f64> {
         offsets[c as usize - 1] = p as f64 * cycle / n as f64;
     }
     offsets
-}
-
-/// Split a force at axial position `z` between the mains at `mains` (strictly increasing) by
-/// the lever rule: `[(main index, weight); 2]`, weights summing to 1. Outside the mains, all
-/// goes to the nearest one.
-pub fn lever_split(mains: &[f64], z: f64) -> [(usize, f64); 2] {
-    let last = mains.len() - 1;
-    if z <= mains[0] {
-        return [(0, 1.0), (0, 0.0)];
-    }
-    if z >= mains[last] {
-        return [(last, 1.0), (last, 0.0)];
-    }
-    let j = mains.windows(2).position(|w| z >= w[0] && z < w[1]).unwrap_or(last - 1);
-    let w_next = (z - mains[j]) / (mains[j + 1] - mains[j]);
-    [(j, 1.0 - w_next), (j + 1, w_next)]
 }
 
 /// Rotate `v` counterclockwise by `(cos a, sin a)`.

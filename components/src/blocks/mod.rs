@@ -9,6 +9,7 @@ pub mod camshaft;
 pub mod conrod;
 pub mod crankshaft;
 pub mod cylinder;
+pub mod driven;
 pub mod empirical_engine;
 pub mod journal_bearing;
 #[cfg(test)]

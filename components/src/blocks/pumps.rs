@@ -16,92 +16,17 @@
 //! [`crate::physics::tables2d::Table2d`]). Outside the map the speed and load are clamped to
 //! its edges and the block warns once (through [`crate::block::Block::take_warnings`]).
 //!
-//! Each block is a submodule exporting its `TYPE`; the shared pieces (drive, drag torque, rail
-//! pressure, warn-once) are at the top and are used by [`crate::blocks::accessory`] too.
+//! Each pump is a submodule exporting its `TYPE`, a [`crate::blocks::driven::Driven`] block with
+//! the pump's shaft-power model; the pieces the pumps share (their common port declarations and
+//! the rail pressure) are at the top.
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::block::{show, BlockError, BlockWarning, BuildError, Inputs, PortDef, Quantity};
-use crate::physics::tables2d::{Lookup, Table2d, TableError, TablePart};
+use super::driven::{table_param, WarnOnce};
+use crate::block::{show, BlockError, BuildError, PortDef, Quantity};
+use crate::physics::tables2d::{Lookup, Table2d};
 use crate::units::{AngularVelocity, Pressure, Ratio};
-
-/// Default drive ratio and efficiency of the pumps: direct drive at crankshaft speed, as the
-/// 002 and 004 coefficients were fitted.
-fn one() -> Ratio {
-    Ratio(1.0)
-}
-
-/// Validate a drive: `drive_ratio > 0`, `0 < drive_efficiency <= 1`.
-pub(crate) fn check_drive(drive_ratio: Ratio, drive_efficiency: Ratio) -> Result<(f64, f64), BuildError> {
-    let ratio = drive_ratio.si();
-    if !(ratio.is_finite() && ratio > 0.0) {
-        return Err(BuildError::param("drive_ratio", format!("must be positive, got {}", show(ratio)))
-            .valid("driven speed / crank speed, a value > 0"));
-    }
-    let efficiency = drive_efficiency.si();
-    if !(efficiency > 0.0 && efficiency <= 1.0) {
-        return Err(BuildError::param("drive_efficiency", format!("out of range, got {}", show(efficiency)))
-            .valid("a value in (0, 1]"));
-    }
-    Ok((ratio, efficiency))
-}
-
-/// The crankshaft speed input, which must be finite.
-pub(crate) fn crank_speed(inputs: &Inputs<'_>, index: usize) -> Result<f64, BlockError> {
-    let speed = inputs.get(index);
-    if speed.is_finite() {
-        Ok(speed)
-    } else {
-        Err(BlockError::new(format!("crank_speed is not finite: {speed} rad/s")))
-    }
-}
-
-/// `friction_power / crank_speed`: the torque the crankshaft supplies for this loss. Zero for
-/// no loss; an error for a loss at a standing crankshaft.
-pub(crate) fn drag_torque(friction_power: f64, crank_speed: f64) -> Result<f64, BlockError> {
-    if friction_power == 0.0 {
-        Ok(0.0)
-    } else if crank_speed != 0.0 {
-        Ok(friction_power / crank_speed)
-    } else {
-        Err(BlockError::new(format!(
-            "friction power {friction_power} W cannot be referred to a crank speed of {crank_speed} rad/s"
-        )))
-    }
-}
-
-/// A warning raised at most once per block, kept until the simulator takes it.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct WarnOnce {
-    warned: bool,
-    pending: Vec<BlockWarning>,
-}
-
-impl WarnOnce {
-    /// Raise the warning `message()` unless it was raised before.
-    pub(crate) fn warn(&mut self, message: impl FnOnce() -> String) {
-        if !self.warned {
-            self.warned = true;
-            self.pending.push(BlockWarning { message: message() });
-        }
-    }
-
-    /// Hand over the pending warning, if any.
-    pub(crate) fn take(&mut self) -> Vec<BlockWarning> {
-        std::mem::take(&mut self.pending)
-    }
-}
-
-/// The parameter name of a part of a table, for build errors: `<table>.<axis>`.
-pub(crate) fn table_param(table: &str, error: &TableError, x: &str, y: &str, values: &str) -> BuildError {
-    let part = match error.part {
-        TablePart::X => x,
-        TablePart::Y => y,
-        TablePart::Values => values,
-    };
-    BuildError::param(&format!("{table}.{part}"), error.message.clone())
-}
 
 /// A rail pressure map over crankshaft speed and engine load.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
@@ -206,9 +131,8 @@ fn rail_pressure_at(rail: &RailPressure, warning: &mut WarnOnce, speed: f64, loa
     lookup.value
 }
 
-/// The `load` input: open (NaN) = the operating point's load; must be finite.
-fn load_input(inputs: &Inputs<'_>, index: usize, operating_point_load: f64) -> Result<f64, BlockError> {
-    let load = inputs.get_or(index, operating_point_load);
+/// The `load` input `load` (open: NaN, the operating point's load), which must be finite.
+fn load_input(load: f64) -> Result<f64, BlockError> {
     if load.is_finite() {
         Ok(load)
     } else {
@@ -248,15 +172,12 @@ const PUMP_SPEED: PortDef =
 pub mod oil_pump {
     use std::sync::Arc;
 
-    use schemars::{JsonSchema, Schema, SchemaGenerator};
+    use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
-    use super::{check_drive, crank_speed, drag_torque, one, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
-    use crate::block::BlockType;
-    use crate::block::{
-        require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-        Outputs, Quantity, StepContext,
-    };
+    use super::{CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
+    use crate::block::{require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext, BuildError, Quantity};
+    use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad};
     use crate::physics::oil::Oil;
     use crate::physics::pumps::{self, OilPumpCoefficients};
     use crate::units::{Pressure, Ratio};
@@ -313,21 +234,14 @@ pub mod oil_pump {
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = BlockType {
-        tag: "oil_pump",
-        summary: "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
-        sources: "002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
-        fidelities: &[],
-        default_group: Some(FrictionGroup::Auxiliaries),
-        ports: PORTS,
-        example: "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
-        schema,
-        roles: crate::block::Roles::PLAIN,
-    };
-
-    fn schema(g: &mut SchemaGenerator) -> Schema {
-        <OilPumpSpec as JsonSchema>::json_schema(g)
-    }
+    pub const TYPE: BlockType = driven::block_type(
+        "oil_pump",
+        "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
+        "002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
+        PORTS,
+        "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
+        driven::schema::<OilPumpSpec>,
+    );
 
     #[typetag::serde(name = "oil_pump")]
     impl BlockSpec for OilPumpSpec {
@@ -339,26 +253,9 @@ pub mod oil_pump {
                     .valid("the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)"));
             }
             let relief_pressure = require_positive("relief_pressure", self.relief_pressure.si())?;
-            let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
+            let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
             let oil = ctx.oil("oil", &self.oil)?;
-            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
-            Ok(Box::new(OilPump {
-                coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 },
-                relief_pressure,
-                drive_ratio,
-                drive_efficiency,
-                oil,
-                in_crank_speed: interface.input_named("crank_speed"),
-                in_oil_temperature: interface.input_named("oil_temperature"),
-                out_friction_power: interface.output_named("friction_power"),
-                out_drag_torque: interface.output_named("drag_torque"),
-                out_pump_pressure: interface.output_named("pump_pressure"),
-                out_relief_open: interface.output_named("relief_open"),
-                out_equivalent_flow: interface.output_named("equivalent_flow"),
-                out_oil_viscosity: interface.output_named("oil_viscosity"),
-                out_pump_speed: interface.output_named("pump_speed"),
-                interface,
-            }))
+            Ok(Driven::boxed(drive, OilPump { coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 }, relief_pressure, oil }))
         }
 
         fn oil_ref(&self) -> Option<&str> {
@@ -366,44 +263,24 @@ pub mod oil_pump {
         }
     }
 
-    /// The built oil pump.
-    struct OilPump {
-        interface: Interface,
+    /// The shaft-power model of the built oil pump.
+    pub(super) struct OilPump {
         coefficients: OilPumpCoefficients,
         relief_pressure: f64,
-        drive_ratio: f64,
-        drive_efficiency: f64,
         oil: Arc<Oil>,
-        in_crank_speed: usize,
-        in_oil_temperature: usize,
-        out_friction_power: usize,
-        out_drag_torque: usize,
-        out_pump_pressure: usize,
-        out_relief_open: usize,
-        out_equivalent_flow: usize,
-        out_oil_viscosity: usize,
-        out_pump_speed: usize,
     }
 
-    impl Block for OilPump {
-        fn interface(&self) -> &Interface {
-            &self.interface
-        }
+    impl ShaftLoad for OilPump {
+        const PORTS: DrivenPorts = DrivenPorts {
+            table: PORTS,
+            crank_speed: IN.crank_speed,
+            friction_power: OUT.friction_power,
+            drag_torque: OUT.drag_torque,
+            speed: OUT.pump_speed,
+        };
 
-        fn default_group(&self) -> Option<FrictionGroup> {
-            Some(FrictionGroup::Auxiliaries)
-        }
-
-        fn compute(
-            &mut self,
-            _section: usize,
-            ctx: &StepContext,
-            _x: &[f64],
-            inputs: Inputs<'_>,
-            outputs: &mut Outputs<'_>,
-        ) -> Result<(), BlockError> {
-            let crank = crank_speed(&inputs, self.in_crank_speed)?;
-            let temperature = inputs.get_or(self.in_oil_temperature, ctx.operating_point.oil_temperature);
+        fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+            let temperature = shaft.input_or(IN.oil_temperature, shaft.ctx.operating_point.oil_temperature);
             let viscosity = self.oil.low_shear_viscosity(temperature);
             if !(viscosity.is_finite() && viscosity > 0.0) {
                 return Err(BlockError::new(format!(
@@ -411,25 +288,20 @@ pub mod oil_pump {
                     self.oil.name
                 )));
             }
-            let pump_speed = self.drive_ratio * crank;
-            let point = pumps::oil_pump(&self.coefficients, pump_speed, viscosity, self.relief_pressure);
-            let friction_power = pumps::drive_input_power(point.power, self.drive_efficiency);
+            let point = pumps::oil_pump(&self.coefficients, shaft.speed, viscosity, self.relief_pressure);
             let equivalent_flow = if point.pressure > 0.0 { point.power / point.pressure } else { 0.0 };
-            outputs.set(self.out_friction_power, friction_power);
-            outputs.set(self.out_drag_torque, drag_torque(friction_power, crank)?);
-            outputs.set(self.out_pump_pressure, point.pressure);
-            outputs.set(self.out_relief_open, if point.relief_open { 1.0 } else { 0.0 });
-            outputs.set(self.out_equivalent_flow, equivalent_flow);
-            outputs.set(self.out_oil_viscosity, viscosity);
-            outputs.set(self.out_pump_speed, pump_speed);
-            Ok(())
+            shaft.set(OUT.pump_pressure, point.pressure);
+            shaft.set(OUT.relief_open, if point.relief_open { 1.0 } else { 0.0 });
+            shaft.set(OUT.equivalent_flow, equivalent_flow);
+            shaft.set(OUT.oil_viscosity, viscosity);
+            Ok(point.power)
         }
     }
 }
 
 /// The coolant pump of 002 eq 27.
 pub mod coolant_pump {
-    use schemars::{JsonSchema, Schema, SchemaGenerator};
+    use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
     use super::{check_drive, crank_speed, drag_torque, one, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
@@ -476,21 +348,14 @@ pub mod coolant_pump {
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = BlockType {
-        tag: "coolant_pump",
-        summary: "Engine coolant pump: drive power growing as the cube of its speed",
-        sources: "002 eq 27 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
-        fidelities: &[],
-        default_group: Some(FrictionGroup::Auxiliaries),
-        ports: PORTS,
-        example: "type: coolant_pump\nk1: 3.97e-5\nk2: 0.05657\ncoolant_viscosity: 1 mPa.s\n",
-        schema,
-        roles: crate::block::Roles::PLAIN,
-    };
-
-    fn schema(g: &mut SchemaGenerator) -> Schema {
-        <CoolantPumpSpec as JsonSchema>::json_schema(g)
-    }
+    pub const TYPE: BlockType = driven::block_type(
+        "coolant_pump",
+        "Engine coolant pump: drive power growing as the cube of its speed",
+        "002 eq 27 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
+        PORTS,
+        "type: coolant_pump\nk1: 3.97e-5\nk2: 0.05657\ncoolant_viscosity: 1 mPa.s\n",
+        driven::schema::<CoolantPumpSpec>,
+    );
 
     #[typetag::serde(name = "coolant_pump")]
     impl BlockSpec for CoolantPumpSpec {
@@ -498,73 +363,39 @@ pub mod coolant_pump {
             let coefficients =
                 CoolantPumpCoefficients { k1: require_positive("k1", self.k1)?, k2: require_positive("k2", self.k2)? };
             let coolant_viscosity = require_positive("coolant_viscosity", self.coolant_viscosity.si())?;
-            let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
-            Ok(Box::new(CoolantPump {
-                coefficients,
-                coolant_viscosity,
-                drive_ratio,
-                drive_efficiency,
-                in_crank_speed: interface.input_named("crank_speed"),
-                in_coolant_viscosity: interface.input_named("coolant_viscosity"),
-                out_friction_power: interface.output_named("friction_power"),
-                out_drag_torque: interface.output_named("drag_torque"),
-                out_pump_speed: interface.output_named("pump_speed"),
-                interface,
-            }))
+            let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
+            Ok(Driven::boxed(drive, CoolantPump { coefficients, coolant_viscosity }))
         }
     }
 
-    /// The built coolant pump.
-    struct CoolantPump {
-        interface: Interface,
+    /// The shaft-power model of the built coolant pump.
+    pub(super) struct CoolantPump {
         coefficients: CoolantPumpCoefficients,
         coolant_viscosity: f64,
-        drive_ratio: f64,
-        drive_efficiency: f64,
-        in_crank_speed: usize,
-        in_coolant_viscosity: usize,
-        out_friction_power: usize,
-        out_drag_torque: usize,
-        out_pump_speed: usize,
     }
 
-    impl Block for CoolantPump {
-        fn interface(&self) -> &Interface {
-            &self.interface
-        }
+    impl ShaftLoad for CoolantPump {
+        const PORTS: DrivenPorts = DrivenPorts {
+            table: PORTS,
+            crank_speed: IN.crank_speed,
+            friction_power: OUT.friction_power,
+            drag_torque: OUT.drag_torque,
+            speed: OUT.pump_speed,
+        };
 
-        fn default_group(&self) -> Option<FrictionGroup> {
-            Some(FrictionGroup::Auxiliaries)
-        }
-
-        fn compute(
-            &mut self,
-            _section: usize,
-            _ctx: &StepContext,
-            _x: &[f64],
-            inputs: Inputs<'_>,
-            outputs: &mut Outputs<'_>,
-        ) -> Result<(), BlockError> {
-            let crank = crank_speed(&inputs, self.in_crank_speed)?;
-            let viscosity = inputs.get_or(self.in_coolant_viscosity, self.coolant_viscosity);
+        fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+            let viscosity = shaft.input_or(IN.coolant_viscosity, self.coolant_viscosity);
             if !(viscosity.is_finite() && viscosity > 0.0) {
                 return Err(BlockError::new(format!("coolant_viscosity must be positive, got {viscosity} Pa.s")));
             }
-            let pump_speed = self.drive_ratio * crank;
-            let shaft_power = pumps::coolant_pump_power(&self.coefficients, pump_speed, viscosity);
-            let friction_power = pumps::drive_input_power(shaft_power, self.drive_efficiency);
-            outputs.set(self.out_friction_power, friction_power);
-            outputs.set(self.out_drag_torque, drag_torque(friction_power, crank)?);
-            outputs.set(self.out_pump_speed, pump_speed);
-            Ok(())
+            Ok(pumps::coolant_pump_power(&self.coefficients, shaft.speed, viscosity))
         }
     }
 }
 
 /// The fuel pump of 002 eq 26.
 pub mod fuel_pump {
-    use schemars::{JsonSchema, Schema, SchemaGenerator};
+    use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
     use super::{
@@ -630,22 +461,15 @@ pub mod fuel_pump {
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = BlockType {
-        tag: "fuel_pump",
-        summary: "High-pressure fuel pump: drive power from rail pressure and injected fuel flow",
-        sources: "002 eq 26 (k1: 002 table 5; the exponent k2 is not in 002 and is an ASSUMED input; units ASSUMED, see physics::pumps)",
-        fidelities: &[],
-        default_group: Some(FrictionGroup::Auxiliaries),
-        ports: PORTS,
-        example: "type: fuel_pump\nk1: 1.41e-3\nk2: 1.0\nfuel_viscosity: 2.5 mPa.s\nfuel_per_cycle: 0.03 g\n\
-                  cylinders: 4\nrail_pressure: 1600 bar\n",
-        schema,
-        roles: crate::block::Roles::PLAIN,
-    };
-
-    fn schema(g: &mut SchemaGenerator) -> Schema {
-        <FuelPumpSpec as JsonSchema>::json_schema(g)
-    }
+    pub const TYPE: BlockType = driven::block_type(
+        "fuel_pump",
+        "High-pressure fuel pump: drive power from rail pressure and injected fuel flow",
+        "002 eq 26 (k1: 002 table 5; the exponent k2 is not in 002 and is an ASSUMED input; units ASSUMED, see physics::pumps)",
+        PORTS,
+        "type: fuel_pump\nk1: 1.41e-3\nk2: 1.0\nfuel_viscosity: 2.5 mPa.s\nfuel_per_cycle: 0.03 g\n\
+         cylinders: 4\nrail_pressure: 1600 bar\n",
+        driven::schema::<FuelPumpSpec>,
+    );
 
     #[typetag::serde(name = "fuel_pump")]
     impl BlockSpec for FuelPumpSpec {
@@ -663,33 +487,25 @@ pub mod fuel_pump {
                 return Err(BuildError::block(format!("the engine has {} strokes per cycle", ctx.strokes)));
             }
             let rail = RailPressure::build(self.rail_pressure, self.rail_map.as_ref())?;
-            let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
-            Ok(Box::new(FuelPump {
-                k1,
-                k2,
-                fuel_viscosity,
-                fuel_per_cycle,
-                cylinders: self.cylinders,
-                strokes: ctx.strokes,
-                rail,
-                drive_efficiency,
-                drive_ratio,
-                map_warning: WarnOnce::default(),
-                in_crank_speed: interface.input_named("crank_speed"),
-                in_load: interface.input_named("load"),
-                out_friction_power: interface.output_named("friction_power"),
-                out_drag_torque: interface.output_named("drag_torque"),
-                out_rail_pressure: interface.output_named("rail_pressure"),
-                out_pump_speed: interface.output_named("pump_speed"),
-                interface,
-            }))
+            let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
+            Ok(Driven::boxed(
+                drive,
+                FuelPump {
+                    k1,
+                    k2,
+                    fuel_viscosity,
+                    fuel_per_cycle,
+                    cylinders: self.cylinders,
+                    strokes: ctx.strokes,
+                    rail,
+                    map_warning: WarnOnce::default(),
+                },
+            ))
         }
     }
 
-    /// The built fuel pump.
-    struct FuelPump {
-        interface: Interface,
+    /// The shaft-power model of the built fuel pump.
+    pub(super) struct FuelPump {
         k1: f64,
         k2: f64,
         fuel_viscosity: f64,
@@ -697,36 +513,21 @@ pub mod fuel_pump {
         cylinders: u32,
         strokes: u32,
         rail: RailPressure,
-        drive_efficiency: f64,
-        drive_ratio: f64,
         map_warning: WarnOnce,
-        in_crank_speed: usize,
-        in_load: usize,
-        out_friction_power: usize,
-        out_drag_torque: usize,
-        out_rail_pressure: usize,
-        out_pump_speed: usize,
     }
 
-    impl Block for FuelPump {
-        fn interface(&self) -> &Interface {
-            &self.interface
-        }
+    impl ShaftLoad for FuelPump {
+        const PORTS: DrivenPorts = DrivenPorts {
+            table: PORTS,
+            crank_speed: IN.crank_speed,
+            friction_power: OUT.friction_power,
+            drag_torque: OUT.drag_torque,
+            speed: OUT.pump_speed,
+        };
 
-        fn default_group(&self) -> Option<FrictionGroup> {
-            Some(FrictionGroup::Auxiliaries)
-        }
-
-        fn compute(
-            &mut self,
-            _section: usize,
-            ctx: &StepContext,
-            _x: &[f64],
-            inputs: Inputs<'_>,
-            outputs: &mut Outputs<'_>,
-        ) -> Result<(), BlockError> {
-            let crank = crank_speed(&inputs, self.in_crank_speed)?;
-            let load = load_input(&inputs, self.in_load, ctx.operating_point.load)?;
+        fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+            let crank = shaft.crank_speed;
+            let load = load_input(shaft.input_or(IN.load, shaft.ctx.operating_point.load))?;
             if load < 0.0 {
                 return Err(BlockError::new(format!(
                     "load {} is negative: the injected fuel flow would be negative",
@@ -734,20 +535,14 @@ pub mod fuel_pump {
                 )));
             }
             let rail_pressure = rail_pressure_at(&self.rail, &mut self.map_warning, crank, load);
-            let fuel_mass_flow = match ctx.operating_point.mode {
+            let fuel_mass_flow = match shaft.ctx.operating_point.mode {
                 EngineMode::Motored => 0.0,
                 EngineMode::Fired => {
                     load * pumps::injected_fuel_mass_flow(self.fuel_per_cycle, self.cylinders, crank, self.strokes)
                 }
             };
-            let shaft_power =
-                pumps::fuel_pump_power(self.k1, self.k2, rail_pressure, fuel_mass_flow, self.fuel_viscosity);
-            let friction_power = pumps::drive_input_power(shaft_power, self.drive_efficiency);
-            outputs.set(self.out_friction_power, friction_power);
-            outputs.set(self.out_drag_torque, drag_torque(friction_power, crank)?);
-            outputs.set(self.out_rail_pressure, rail_pressure);
-            outputs.set(self.out_pump_speed, self.drive_ratio * crank);
-            Ok(())
+            shaft.set(OUT.rail_pressure, rail_pressure);
+            Ok(pumps::fuel_pump_power(self.k1, self.k2, rail_pressure, fuel_mass_flow, self.fuel_viscosity))
         }
 
         fn take_warnings(&mut self) -> Vec<BlockWarning> {
@@ -758,7 +553,7 @@ pub mod fuel_pump {
 
 /// The common-rail high-pressure pump of 004 eq 19.
 pub mod common_rail_pump {
-    use schemars::{JsonSchema, Schema, SchemaGenerator};
+    use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
     use super::{
@@ -819,22 +614,15 @@ pub mod common_rail_pump {
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = BlockType {
-        tag: "common_rail_pump",
-        summary: "Common-rail high-pressure pump: drive power proportional to speed and rail pressure",
-        sources: "004 eq 19 (P = 85.76e-3 omega p_rail, p_rail in MPa, W); rail pressure constant or speed/load map",
-        fidelities: &[],
-        default_group: Some(FrictionGroup::Auxiliaries),
-        ports: PORTS,
-        example: "type: common_rail_pump\nrail_map:\n  speeds: [1000 rpm, 2500 rpm]\n  loads: [0, 1]\n  \
-                  pressures: [[300 bar, 900 bar], [600 bar, 1600 bar]]\n",
-        schema,
-        roles: crate::block::Roles::PLAIN,
-    };
-
-    fn schema(g: &mut SchemaGenerator) -> Schema {
-        <CommonRailPumpSpec as JsonSchema>::json_schema(g)
-    }
+    pub const TYPE: BlockType = driven::block_type(
+        "common_rail_pump",
+        "Common-rail high-pressure pump: drive power proportional to speed and rail pressure",
+        "004 eq 19 (P = 85.76e-3 omega p_rail, p_rail in MPa, W); rail pressure constant or speed/load map",
+        PORTS,
+        "type: common_rail_pump\nrail_map:\n  speeds: [1000 rpm, 2500 rpm]\n  loads: [0, 1]\n  \
+         pressures: [[300 bar, 900 bar], [600 bar, 1600 bar]]\n",
+        driven::schema::<CommonRailPumpSpec>,
+    );
 
     #[typetag::serde(name = "common_rail_pump")]
     impl BlockSpec for CommonRailPumpSpec {
@@ -842,73 +630,39 @@ pub mod common_rail_pump {
             let delivery_per_revolution =
                 require_positive("delivery_per_revolution", self.delivery_per_revolution.si())?;
             let rail = RailPressure::build(self.rail_pressure, self.rail_map.as_ref())?;
-            let (drive_ratio, drive_efficiency) = check_drive(self.drive_ratio, self.drive_efficiency)?;
-            let interface = Interface::from_table_named(&PORTS, |_| 0).single_section();
-            Ok(Box::new(CommonRailPump {
-                delivery_per_revolution,
-                rail,
-                drive_ratio,
-                drive_efficiency,
-                map_warning: WarnOnce::default(),
-                in_crank_speed: interface.input_named("crank_speed"),
-                in_load: interface.input_named("load"),
-                out_friction_power: interface.output_named("friction_power"),
-                out_drag_torque: interface.output_named("drag_torque"),
-                out_rail_pressure: interface.output_named("rail_pressure"),
-                out_equivalent_flow: interface.output_named("equivalent_flow"),
-                out_pump_speed: interface.output_named("pump_speed"),
-                interface,
-            }))
+            let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
+            Ok(Driven::boxed(
+                drive,
+                CommonRailPump { delivery_per_revolution, rail, map_warning: WarnOnce::default() },
+            ))
         }
     }
 
-    /// The built common-rail pump.
-    struct CommonRailPump {
-        interface: Interface,
+    /// The shaft-power model of the built common-rail pump.
+    pub(super) struct CommonRailPump {
         delivery_per_revolution: f64,
         rail: RailPressure,
-        drive_ratio: f64,
-        drive_efficiency: f64,
         map_warning: WarnOnce,
-        in_crank_speed: usize,
-        in_load: usize,
-        out_friction_power: usize,
-        out_drag_torque: usize,
-        out_rail_pressure: usize,
-        out_equivalent_flow: usize,
-        out_pump_speed: usize,
     }
 
-    impl Block for CommonRailPump {
-        fn interface(&self) -> &Interface {
-            &self.interface
-        }
+    impl ShaftLoad for CommonRailPump {
+        const PORTS: DrivenPorts = DrivenPorts {
+            table: PORTS,
+            crank_speed: IN.crank_speed,
+            friction_power: OUT.friction_power,
+            drag_torque: OUT.drag_torque,
+            speed: OUT.pump_speed,
+        };
 
-        fn default_group(&self) -> Option<FrictionGroup> {
-            Some(FrictionGroup::Auxiliaries)
-        }
-
-        fn compute(
-            &mut self,
-            _section: usize,
-            ctx: &StepContext,
-            _x: &[f64],
-            inputs: Inputs<'_>,
-            outputs: &mut Outputs<'_>,
-        ) -> Result<(), BlockError> {
-            let crank = crank_speed(&inputs, self.in_crank_speed)?;
-            let load = load_input(&inputs, self.in_load, ctx.operating_point.load)?;
-            let rail_pressure = rail_pressure_at(&self.rail, &mut self.map_warning, crank, load);
-            let pump_speed = self.drive_ratio * crank;
+        fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+            let load = load_input(shaft.input_or(IN.load, shaft.ctx.operating_point.load))?;
+            let rail_pressure = rail_pressure_at(&self.rail, &mut self.map_warning, shaft.crank_speed, load);
+            let pump_speed = shaft.speed;
             let shaft_power = pumps::common_rail_pump_power(self.delivery_per_revolution, pump_speed, rail_pressure);
-            let friction_power = pumps::drive_input_power(shaft_power, self.drive_efficiency);
             let equivalent_flow = self.delivery_per_revolution * pump_speed.abs() / (2.0 * std::f64::consts::PI);
-            outputs.set(self.out_friction_power, friction_power);
-            outputs.set(self.out_drag_torque, drag_torque(friction_power, crank)?);
-            outputs.set(self.out_rail_pressure, rail_pressure);
-            outputs.set(self.out_equivalent_flow, equivalent_flow);
-            outputs.set(self.out_pump_speed, pump_speed);
-            Ok(())
+            shaft.set(OUT.rail_pressure, rail_pressure);
+            shaft.set(OUT.equivalent_flow, equivalent_flow);
+            Ok(shaft_power)
         }
 
         fn take_warnings(&mut self) -> Vec<BlockWarning> {
@@ -919,23 +673,17 @@ pub mod common_rail_pump {
 
 #[cfg(test)]
 pub(crate) mod tests {
-    use std::f64::consts::PI;
-    use std::sync::Arc;
-
-    use crate::block::BlockType;
-    use crate::block::{
-        Block, BlockError, BlockSpec, BuildContext, BuildError, EngineMode, FrictionGroup, Inputs, OperatingPoint,
-        Outputs, StepContext,
-    };
+    use super::{common_rail_pump, coolant_pump, fuel_pump, oil_pump};
+    use crate::block::{BlockSpec, BuildError, EngineMode, OperatingPoint};
+    use crate::blocks::driven::tests::{check_catalogue, check_energy, rel, rpm};
+    use crate::blocks::driven::{DrivenPorts, ShaftLoad};
     use crate::physics::oil::{self, LinearDensity, Oil, Vogel};
+    use crate::test_support::{evaluate_at, operating_point, TestBuild};
 
-    pub(crate) fn rpm(n: f64) -> f64 {
-        n * 2.0 * PI / 60.0
-    }
-
-    fn rel(a: f64, b: f64) -> f64 {
-        (a - b).abs() / b.abs()
-    }
+    const OIL: DrivenPorts = <oil_pump::OilPump as ShaftLoad>::PORTS;
+    const COOLANT: DrivenPorts = <coolant_pump::CoolantPump as ShaftLoad>::PORTS;
+    const FUEL: DrivenPorts = <fuel_pump::FuelPump as ShaftLoad>::PORTS;
+    const RAIL_PORTS: DrivenPorts = <common_rail_pump::CommonRailPump as ShaftLoad>::PORTS;
 
     /// An oil of 10 mPa.s at every temperature: Vogel theta1 = 0 makes nu = k = 1e-5 m2/s, and
     /// a density of 1000 kg/m3 with no expansion gives mu = 0.01 Pa.s.
@@ -949,144 +697,68 @@ pub(crate) mod tests {
         }
     }
 
-    pub(crate) fn operating_point(mode: EngineMode, load: f64) -> OperatingPoint {
-        OperatingPoint { speed: rpm(2000.0), oil_temperature: 363.15, mode, load }
+    /// A pump from its YAML, with the 10 mPa.s oil as the oil named `oil`.
+    fn pump(yaml: &str) -> TestBuild {
+        TestBuild::new(yaml).oil("oil", ten_millipascal_oil())
     }
 
-    pub(crate) fn build_with_oil(yaml: &str, the_oil: Oil) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-        let the_oil = Arc::new(the_oil);
-        let oils = move |name: &str| -> Option<Arc<Oil>> { (name == "oil").then(|| the_oil.clone()) };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "pump",
-            operating_point: operating_point(EngineMode::Motored, 1.0),
-            strokes: 4,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx)
-    }
-
-    pub(crate) fn build(yaml: &str) -> Result<Box<dyn Block>, BuildError> {
-        build_with_oil(yaml, ten_millipascal_oil())
-    }
-
+    /// The build error of a pump spec (also used by `blocks::bobweight`'s tests).
     pub(crate) fn build_err(yaml: &str) -> BuildError {
-        match build(yaml) {
-            Ok(_) => panic!("spec should not build:\n{yaml}"),
-            Err(e) => e,
-        }
+        pump(yaml).error()
     }
 
-    /// Evaluate every section once with `inputs` (scalars, in input order) at `op`.
-    pub(crate) fn evaluate(block: &mut dyn Block, op: OperatingPoint, inputs: &[f64]) -> Result<Vec<f64>, BlockError> {
-        let iface = block.interface().clone();
-        assert_eq!(iface.inputs.len(), inputs.len(), "one value per input");
-        let offsets: Vec<usize> = (0..inputs.len()).collect();
-        let out_offsets: Vec<usize> = (0..iface.outputs.len()).collect();
-        let mut values = vec![f64::NAN; iface.outputs.len()];
-        let ctx = StepContext {
-            time: 0.0,
-            crank_angle: 0.0,
-            cycle_angle: 4.0 * PI,
-            step_angle: 0.5f64.to_radians(),
-            step_time: 1e-4,
-            cycle: 0,
-            step: 0,
-            operating_point: op,
-        };
-        for s in 0..iface.sections.len() {
-            let mut outputs = Outputs::new(&mut values, &out_offsets);
-            block.compute(s, &ctx, &[], Inputs::new(inputs, &offsets), &mut outputs)?;
-        }
-        Ok(values)
-    }
-
-    /// The value of output `name`.
-    pub(crate) fn output(block: &dyn Block, values: &[f64], name: &str) -> f64 {
-        values[block.interface().output_named(name)]
-    }
-
-    /// Every output is finite, friction_power >= 0 and drag_torque * crank_speed equals it.
-    pub(crate) fn check_energy(block: &dyn Block, values: &[f64], crank_speed: f64) {
-        assert!(values.iter().all(|v| v.is_finite()), "{values:?}");
-        let power = output(block, values, "friction_power");
-        let torque = output(block, values, "drag_torque");
-        assert!(power >= 0.0);
-        assert!((torque * crank_speed - power).abs() <= 1e-12 * power.max(1.0), "{torque} * {crank_speed} != {power}");
-    }
-
-    pub(crate) fn check_catalogue(ty: &BlockType) {
-        let mut block = build(ty.example).unwrap_or_else(|e| panic!("{}: {e}", ty.tag));
-        assert_eq!(block.default_group(), Some(FrictionGroup::Auxiliaries));
-        assert_eq!(ty.default_group, Some(FrictionGroup::Auxiliaries));
-        let iface = block.interface().clone();
-        assert_eq!(iface.inputs.len(), ty.ports.inputs.len());
-        assert_eq!(iface.outputs.len(), ty.ports.outputs.len());
-        assert_eq!(iface.friction_outputs().len(), 1);
-        // Open optional inputs read their defaults.
-        let inputs: Vec<f64> =
-            iface.inputs.iter().map(|p| if p.name == "crank_speed" { rpm(1500.0) } else { p.default }).collect();
-        let values = evaluate(block.as_mut(), operating_point(EngineMode::Fired, 1.0), &inputs).unwrap();
-        check_energy(block.as_ref(), &values, rpm(1500.0));
-        assert!(output(block.as_ref(), &values, "friction_power") > 0.0, "{}", ty.tag);
-        // Schema and YAML round trip.
-        let schema = serde_json::to_string(&(ty.schema)(&mut schemars::SchemaGenerator::default())).unwrap();
-        assert!(schema.contains("drive_ratio"), "{schema}");
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(ty.example).unwrap();
-        let printed = serde_yaml::to_string(&spec).unwrap();
-        assert!(printed.starts_with(&format!("type: {}", ty.tag)), "{printed}");
-        let again: Box<dyn BlockSpec> = serde_yaml::from_str(&printed).unwrap();
-        assert_eq!(serde_yaml::to_string(&again).unwrap(), printed);
+    /// The operating point at 2000 rpm and 90 degC oil in `mode` at `load`.
+    fn at_load(mode: EngineMode, load: f64) -> OperatingPoint {
+        OperatingPoint { mode, load, ..operating_point(rpm(2000.0)) }
     }
 
     #[test]
     fn every_example_builds_runs_and_round_trips() {
-        check_catalogue(&super::oil_pump::TYPE);
-        check_catalogue(&super::coolant_pump::TYPE);
-        check_catalogue(&super::fuel_pump::TYPE);
-        check_catalogue(&super::common_rail_pump::TYPE);
+        let op = at_load(EngineMode::Fired, 1.0);
+        check_catalogue(&oil_pump::TYPE, &OIL, &pump(oil_pump::TYPE.example), op);
+        check_catalogue(&coolant_pump::TYPE, &COOLANT, &pump(coolant_pump::TYPE.example), op);
+        check_catalogue(&fuel_pump::TYPE, &FUEL, &pump(fuel_pump::TYPE.example), op);
+        check_catalogue(&common_rail_pump::TYPE, &RAIL_PORTS, &pump(common_rail_pump::TYPE.example), op);
     }
 
     const OIL_PUMP: &str = "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n";
 
     #[test]
     fn oil_pump_below_and_at_relief_with_table_5() {
-        let mut pump = build(OIL_PUMP).unwrap();
-        let op = operating_point(EngineMode::Motored, 1.0);
+        let mut pump = pump(OIL_PUMP).build();
+        let op = at_load(EngineMode::Motored, 1.0);
         // 1000 rpm, 10 mPa.s: p = (1.700583 * 16.667)^2 * 0.1421728 = 114.211 kPa, below the
         // 450 kPa relief; eq 25: N = 1.700583 * 16.667 * 114.211 / 10 = 323.710 W.
-        let v = evaluate(pump.as_mut(), op, &[rpm(1000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(1000.0));
-        assert!(rel(output(pump.as_ref(), &v, "pump_pressure"), 114.2114e3) < 1e-5);
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 323.710) < 1e-5);
-        assert_eq!(output(pump.as_ref(), &v, "relief_open"), 0.0);
-        assert!(rel(output(pump.as_ref(), &v, "oil_viscosity"), 0.01) < 1e-12);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(1000.0), f64::NAN]).unwrap();
+        check_energy(&v, &OIL, rpm(1000.0));
+        assert!(rel(v.get(oil_pump::OUT.pump_pressure), 114.2114e3) < 1e-5);
+        assert!(rel(v.get(oil_pump::OUT.friction_power), 323.710) < 1e-5);
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 0.0);
+        assert!(rel(v.get(oil_pump::OUT.oil_viscosity), 0.01) < 1e-12);
         // 3000 rpm: unregulated 1027.9 kPa, so the relief holds 450 kPa; eq 24:
         // N = 1.700583 * 50 * 450 / 10 = 3826.312 W; drag torque 3826.312 / 314.159 = 12.180 N.m.
-        let v = evaluate(pump.as_mut(), op, &[rpm(3000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(3000.0));
-        assert_eq!(output(pump.as_ref(), &v, "pump_pressure"), 4.5e5);
-        assert_eq!(output(pump.as_ref(), &v, "relief_open"), 1.0);
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 3826.31175) < 1e-9);
-        assert!(rel(output(pump.as_ref(), &v, "drag_torque"), 12.17959) < 1e-5);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(3000.0), f64::NAN]).unwrap();
+        check_energy(&v, &OIL, rpm(3000.0));
+        assert_eq!(v.get(oil_pump::OUT.pump_pressure), 4.5e5);
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 1.0);
+        assert!(rel(v.get(oil_pump::OUT.friction_power), 3826.31175) < 1e-9);
+        assert!(rel(v.get(oil_pump::OUT.drag_torque), 12.17959) < 1e-5);
         // equivalent flow = power / pressure = 3826.312 / 4.5e5 = 8.5029e-3 m3/s.
-        assert!(rel(output(pump.as_ref(), &v, "equivalent_flow"), 8.50291e-3) < 1e-5);
+        assert!(rel(v.get(oil_pump::OUT.equivalent_flow), 8.50291e-3) < 1e-5);
         // Pressure never exceeds the relief setting and grows with speed up to it.
         let mut last = 0.0;
         for i in 1..=80 {
             let w = rpm(75.0 * i as f64);
-            let v = evaluate(pump.as_mut(), op, &[w, f64::NAN]).unwrap();
-            check_energy(pump.as_ref(), &v, w);
-            let p = output(pump.as_ref(), &v, "pump_pressure");
+            let v = evaluate_at(pump.as_mut(), op, &[w, f64::NAN]).unwrap();
+            check_energy(&v, &OIL, w);
+            let p = v.get(oil_pump::OUT.pump_pressure);
             assert!(p >= last && p <= 4.5e5);
             last = p;
         }
         assert_eq!(last, 4.5e5);
         // At rest: no pressure, no power, no drag.
-        let v = evaluate(pump.as_mut(), op, &[0.0, f64::NAN]).unwrap();
-        assert_eq!((output(pump.as_ref(), &v, "friction_power"), output(pump.as_ref(), &v, "drag_torque")), (0.0, 0.0));
+        let v = evaluate_at(pump.as_mut(), op, &[0.0, f64::NAN]).unwrap();
+        assert_eq!((v.get(oil_pump::OUT.friction_power), v.get(oil_pump::OUT.drag_torque)), (0.0, 0.0));
     }
 
     #[test]
@@ -1095,68 +767,68 @@ pub(crate) mod tests {
         // 5 bar relief); through a 0.8 drive the crankshaft supplies 2589.680 / 0.8 = 3237.101 W.
         let yaml = "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 5 bar\ndrive_ratio: 2\n\
                     drive_efficiency: 0.8\n";
-        let mut pump = build(yaml).unwrap();
-        let v = evaluate(pump.as_mut(), operating_point(EngineMode::Motored, 1.0), &[rpm(1000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(1000.0));
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 3237.101) < 1e-6);
-        assert!(rel(output(pump.as_ref(), &v, "pump_speed"), rpm(2000.0)) < 1e-14);
-        assert!(rel(output(pump.as_ref(), &v, "pump_pressure"), 456.846e3) < 1e-5);
+        let mut pump = pump(yaml).build();
+        let v = evaluate_at(pump.as_mut(), at_load(EngineMode::Motored, 1.0), &[rpm(1000.0), f64::NAN]).unwrap();
+        check_energy(&v, &OIL, rpm(1000.0));
+        assert!(rel(v.get(oil_pump::OUT.friction_power), 3237.101) < 1e-6);
+        assert!(rel(v.get(oil_pump::OUT.pump_speed), rpm(2000.0)) < 1e-14);
+        assert!(rel(v.get(oil_pump::OUT.pump_pressure), 456.846e3) < 1e-5);
     }
 
     #[test]
     fn oil_pump_reads_the_oil_at_the_given_temperature() {
         let grade = oil::grade("SAE 15W-40").unwrap();
-        let mut pump = build_with_oil(OIL_PUMP, grade.clone()).unwrap();
-        let op = operating_point(EngineMode::Motored, 1.0);
+        let mut pump = TestBuild::new(OIL_PUMP).oil("oil", grade.clone()).build();
+        let op = at_load(EngineMode::Motored, 1.0);
         // Open: the operating point's 90 degC.
-        let v = evaluate(pump.as_mut(), op, &[rpm(1200.0), f64::NAN]).unwrap();
-        assert!(rel(output(pump.as_ref(), &v, "oil_viscosity"), grade.low_shear_viscosity(363.15)) < 1e-14);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(1200.0), f64::NAN]).unwrap();
+        assert!(rel(v.get(oil_pump::OUT.oil_viscosity), grade.low_shear_viscosity(363.15)) < 1e-14);
         // Connected: 40 degC oil is thicker; the printed correlation divides by mu, so the
         // power falls at the same pressure-limited speed.
-        let cold = evaluate(pump.as_mut(), op, &[rpm(4000.0), 313.15]).unwrap();
-        let hot = evaluate(pump.as_mut(), op, &[rpm(4000.0), 363.15]).unwrap();
-        assert!(rel(output(pump.as_ref(), &cold, "oil_viscosity"), grade.low_shear_viscosity(313.15)) < 1e-14);
-        assert_eq!(output(pump.as_ref(), &cold, "pump_pressure"), 4.5e5);
-        assert!(output(pump.as_ref(), &cold, "friction_power") < output(pump.as_ref(), &hot, "friction_power"));
+        let cold = evaluate_at(pump.as_mut(), op, &[rpm(4000.0), 313.15]).unwrap();
+        let hot = evaluate_at(pump.as_mut(), op, &[rpm(4000.0), 363.15]).unwrap();
+        assert!(rel(cold.get(oil_pump::OUT.oil_viscosity), grade.low_shear_viscosity(313.15)) < 1e-14);
+        assert_eq!(cold.get(oil_pump::OUT.pump_pressure), 4.5e5);
+        assert!(cold.get(oil_pump::OUT.friction_power) < hot.get(oil_pump::OUT.friction_power));
         let spec: Box<dyn BlockSpec> = serde_yaml::from_str(OIL_PUMP).unwrap();
         assert_eq!(spec.oil_ref(), Some("oil"));
     }
 
     #[test]
     fn coolant_pump_with_table_5() {
-        let mut pump = build(super::coolant_pump::TYPE.example).unwrap();
-        let op = operating_point(EngineMode::Motored, 1.0);
+        let mut pump = pump(coolant_pump::TYPE.example).build();
+        let op = at_load(EngineMode::Motored, 1.0);
         // 2000 rpm, 1 mPa.s: 3.97e-5 * (0.05657 * 2000)^3 / 1 = 57.4962 W.
-        let v = evaluate(pump.as_mut(), op, &[rpm(2000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(2000.0));
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 57.4962) < 1e-6);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(2000.0), f64::NAN]).unwrap();
+        check_energy(&v, &COOLANT, rpm(2000.0));
+        assert!(rel(v.get(coolant_pump::OUT.friction_power), 57.4962) < 1e-6);
         // A connected viscosity of 2 mPa.s halves it.
-        let v = evaluate(pump.as_mut(), op, &[rpm(2000.0), 2e-3]).unwrap();
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 28.7481) < 1e-6);
-        assert!(evaluate(pump.as_mut(), op, &[rpm(2000.0), -1e-3]).is_err());
-        assert!(evaluate(pump.as_mut(), op, &[f64::NAN, f64::NAN]).is_err());
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(2000.0), 2e-3]).unwrap();
+        assert!(rel(v.get(coolant_pump::OUT.friction_power), 28.7481) < 1e-6);
+        assert!(evaluate_at(pump.as_mut(), op, &[rpm(2000.0), -1e-3]).is_err());
+        assert!(evaluate_at(pump.as_mut(), op, &[f64::NAN, f64::NAN]).is_err());
     }
 
     #[test]
     fn fuel_pump_with_table_5() {
-        let mut pump = build(super::fuel_pump::TYPE.example).unwrap();
+        let mut pump = pump(fuel_pump::TYPE.example).build();
         // Fired, load 1, 2000 rpm: 4 cylinders * 30 mg * 16.667 cycles/s = 2e-3 kg/s;
         // eq 26 with k2 = 1: 1.41e-3 * 1.6e8 Pa * 2e-3 / 2.5 = 180.48 W.
-        let fired = operating_point(EngineMode::Fired, 1.0);
-        let v = evaluate(pump.as_mut(), fired, &[rpm(2000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(2000.0));
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 180.48) < 1e-9);
-        assert_eq!(output(pump.as_ref(), &v, "rail_pressure"), 1.6e8);
+        let fired = at_load(EngineMode::Fired, 1.0);
+        let v = evaluate_at(pump.as_mut(), fired, &[rpm(2000.0), f64::NAN]).unwrap();
+        check_energy(&v, &FUEL, rpm(2000.0));
+        assert!(rel(v.get(fuel_pump::OUT.friction_power), 180.48) < 1e-9);
+        assert_eq!(v.get(fuel_pump::OUT.rail_pressure), 1.6e8);
         // Half the load (connected input): half the fuel, half the power.
-        let v = evaluate(pump.as_mut(), fired, &[rpm(2000.0), 0.5]).unwrap();
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 90.24) < 1e-9);
+        let v = evaluate_at(pump.as_mut(), fired, &[rpm(2000.0), 0.5]).unwrap();
+        assert!(rel(v.get(fuel_pump::OUT.friction_power), 90.24) < 1e-9);
         // The operating point's load when the input is open.
-        let v = evaluate(pump.as_mut(), operating_point(EngineMode::Fired, 0.25), &[rpm(2000.0), f64::NAN]).unwrap();
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 45.12) < 1e-9);
+        let v = evaluate_at(pump.as_mut(), at_load(EngineMode::Fired, 0.25), &[rpm(2000.0), f64::NAN]).unwrap();
+        assert!(rel(v.get(fuel_pump::OUT.friction_power), 45.12) < 1e-9);
         // Motored: nothing injected, nothing pumped.
-        let v = evaluate(pump.as_mut(), operating_point(EngineMode::Motored, 1.0), &[rpm(2000.0), f64::NAN]).unwrap();
-        assert_eq!(output(pump.as_ref(), &v, "friction_power"), 0.0);
-        assert!(evaluate(pump.as_mut(), fired, &[rpm(2000.0), -0.5]).is_err());
+        let v = evaluate_at(pump.as_mut(), at_load(EngineMode::Motored, 1.0), &[rpm(2000.0), f64::NAN]).unwrap();
+        assert_eq!(v.get(fuel_pump::OUT.friction_power), 0.0);
+        assert!(evaluate_at(pump.as_mut(), fired, &[rpm(2000.0), -0.5]).is_err());
     }
 
     #[test]
@@ -1175,39 +847,39 @@ pub(crate) mod tests {
 
     #[test]
     fn common_rail_pump_is_004_eq_19_on_a_bilinear_map() {
-        let mut pump = build(RAIL).unwrap();
-        let op = operating_point(EngineMode::Fired, 0.5);
+        let mut pump = pump(RAIL).build();
+        let op = at_load(EngineMode::Fired, 0.5);
         // 1750 rpm and load 0.5 are the middle of the map's cell: (300 + 900 + 600 + 1600) / 4
         // = 850 bar. Eq 19: 85.76e-3 * 183.2596 rad/s * 85 MPa = 1335.889 W.
-        let v = evaluate(pump.as_mut(), op, &[rpm(1750.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(1750.0));
-        assert!(rel(output(pump.as_ref(), &v, "rail_pressure"), 8.5e7) < 1e-12);
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 1335.889) < 1e-6);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(1750.0), f64::NAN]).unwrap();
+        check_energy(&v, &RAIL_PORTS, rpm(1750.0));
+        assert!(rel(v.get(common_rail_pump::OUT.rail_pressure), 8.5e7) < 1e-12);
+        assert!(rel(v.get(common_rail_pump::OUT.friction_power), 1335.889) < 1e-6);
         // Q / eta = 0.5388460 cm3 * 29.1667 rev/s = 15.7163 cm3/s.
-        assert!(rel(output(pump.as_ref(), &v, "equivalent_flow"), 15.7163e-6) < 1e-5);
+        assert!(rel(v.get(common_rail_pump::OUT.equivalent_flow), 15.7163e-6) < 1e-5);
         assert!(pump.take_warnings().is_empty());
         // Load 1 on the 2500 rpm edge: 1600 bar; 85.76e-3 * 261.799 * 160 = 3592.31 W.
-        let v = evaluate(pump.as_mut(), op, &[rpm(2500.0), 1.0]).unwrap();
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 3592.307) < 1e-6);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(2500.0), 1.0]).unwrap();
+        assert!(rel(v.get(common_rail_pump::OUT.friction_power), 3592.307) < 1e-6);
         assert!(pump.take_warnings().is_empty());
     }
 
     #[test]
     fn rail_map_clamps_outside_and_warns_once() {
-        let mut pump = build(RAIL).unwrap();
-        let op = operating_point(EngineMode::Fired, 0.5);
+        let mut pump = pump(RAIL).build();
+        let op = at_load(EngineMode::Fired, 0.5);
         // 4000 rpm is above the map: the 2500 rpm row at load 0.5, (600 + 1600) / 2 = 1100 bar.
-        let v = evaluate(pump.as_mut(), op, &[rpm(4000.0), f64::NAN]).unwrap();
-        check_energy(pump.as_ref(), &v, rpm(4000.0));
-        assert!(rel(output(pump.as_ref(), &v, "rail_pressure"), 1.1e8) < 1e-12);
+        let v = evaluate_at(pump.as_mut(), op, &[rpm(4000.0), f64::NAN]).unwrap();
+        check_energy(&v, &RAIL_PORTS, rpm(4000.0));
+        assert!(rel(v.get(common_rail_pump::OUT.rail_pressure), 1.1e8) < 1e-12);
         // Eq 19 still uses the true speed: 85.76e-3 * 418.879 * 110 = 3951.5 W.
-        assert!(rel(output(pump.as_ref(), &v, "friction_power"), 85.76e-3 * rpm(4000.0) * 110.0) < 1e-12);
-        evaluate(pump.as_mut(), op, &[rpm(600.0), 2.0]).unwrap();
+        assert!(rel(v.get(common_rail_pump::OUT.friction_power), 85.76e-3 * rpm(4000.0) * 110.0) < 1e-12);
+        evaluate_at(pump.as_mut(), op, &[rpm(600.0), 2.0]).unwrap();
         let w = pump.take_warnings();
         assert_eq!(w.len(), 1, "{w:?}");
         assert!(w[0].message.contains("4000 rpm") && w[0].message.contains("1000-2500 rpm"), "{}", w[0].message);
         assert!(pump.take_warnings().is_empty());
-        evaluate(pump.as_mut(), op, &[rpm(600.0), 2.0]).unwrap();
+        evaluate_at(pump.as_mut(), op, &[rpm(600.0), 2.0]).unwrap();
         assert!(pump.take_warnings().is_empty());
     }
 
@@ -1232,7 +904,7 @@ pub(crate) mod tests {
         assert_eq!(e.param.as_deref(), Some("rail_pressure"));
         let e = build_err("type: common_rail_pump\nrail_pressure: 1 bar\ndelivery_per_revolution: 0 cm3\n");
         assert_eq!(e.param.as_deref(), Some("delivery_per_revolution"));
-        let fuel = super::fuel_pump::TYPE.example.replace("rail_pressure: 1600 bar\n", "");
+        let fuel = fuel_pump::TYPE.example.replace("rail_pressure: 1600 bar\n", "");
         assert_eq!(build_err(&fuel).param.as_deref(), Some("rail_pressure"));
     }
 
@@ -1246,14 +918,14 @@ pub(crate) mod tests {
             (OIL_PUMP, "k3: 0.64", "k3: 0.64\ndrive_ratio: 0", "drive_ratio"),
             (OIL_PUMP, "k3: 0.64", "k3: 0.64\ndrive_efficiency: 1.2", "drive_efficiency"),
             (
-                super::coolant_pump::TYPE.example,
+                coolant_pump::TYPE.example,
                 "coolant_viscosity: 1 mPa.s",
                 "coolant_viscosity: 0 Pa.s",
                 "coolant_viscosity",
             ),
-            (super::fuel_pump::TYPE.example, "cylinders: 4", "cylinders: 0", "cylinders"),
-            (super::fuel_pump::TYPE.example, "fuel_per_cycle: 0.03 g", "fuel_per_cycle: -0.03 g", "fuel_per_cycle"),
-            (super::fuel_pump::TYPE.example, "fuel_viscosity: 2.5 mPa.s", "fuel_viscosity: 0 mPa.s", "fuel_viscosity"),
+            (fuel_pump::TYPE.example, "cylinders: 4", "cylinders: 0", "cylinders"),
+            (fuel_pump::TYPE.example, "fuel_per_cycle: 0.03 g", "fuel_per_cycle: -0.03 g", "fuel_per_cycle"),
+            (fuel_pump::TYPE.example, "fuel_viscosity: 2.5 mPa.s", "fuel_viscosity: 0 mPa.s", "fuel_viscosity"),
         ];
         for (yaml, from, to, param) in cases {
             assert!(yaml.contains(from), "{from}");
@@ -1266,9 +938,7 @@ pub(crate) mod tests {
         // Unknown fields are rejected.
         assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>(&format!("{OIL_PUMP}relief: 3 bar\n")).is_err());
         // A loss at a standing crankshaft cannot be referred to it; NaN speed is an error.
-        let mut pump = build(super::common_rail_pump::TYPE.example).unwrap();
-        assert!(evaluate(pump.as_mut(), operating_point(EngineMode::Motored, 1.0), &[f64::NAN, f64::NAN]).is_err());
-        assert!(super::drag_torque(10.0, 0.0).is_err());
-        assert_eq!(super::drag_torque(0.0, 0.0).unwrap(), 0.0);
+        let mut pump = pump(common_rail_pump::TYPE.example).build();
+        assert!(evaluate_at(pump.as_mut(), at_load(EngineMode::Motored, 1.0), &[f64::NAN, f64::NAN]).is_err());
     }
 }
