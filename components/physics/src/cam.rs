@@ -60,6 +60,8 @@
 
 use std::f64::consts::PI;
 
+use crate::piston_friction::regularised_sign;
+
 /// Lift at the cam and its derivatives in the lobe angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CamLift {
@@ -525,6 +527,36 @@ pub fn spring_force(preload: f64, stiffness: f64, lift: f64) -> f64 {
     preload + stiffness * lift
 }
 
+/// Friction of a rod sliding in a sleeve: a valve stem in its guide, a tappet in its bore. The
+/// Petroff shear of the oil filling the radial clearance `c` of a sleeve of diameter `D` and
+/// length `L`, `mu pi D L v / c` (the Couette shear `mu v / c` over the wetted area), plus
+/// boundary friction `mu_b |F_side|` on the lateral force pressing the rod against the sleeve
+/// (a tappet's, from the cam's tangential force and pressure angle; the couple of an offset
+/// contact is neglected), both opposing the sliding velocity `v`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SleeveFriction {
+    /// `pi D L / c`, m (the shear force is the viscosity times this times the velocity).
+    pub petroff_area_over_clearance: f64,
+    /// Boundary friction coefficient `mu_b` on the side load.
+    pub boundary_coefficient: f64,
+}
+
+impl SleeveFriction {
+    /// A sleeve of diameter `diameter`, length `length` and radial clearance `clearance` (m),
+    /// with boundary coefficient `boundary_coefficient` on the side load.
+    pub fn new(diameter: f64, length: f64, clearance: f64, boundary_coefficient: f64) -> Self {
+        SleeveFriction { petroff_area_over_clearance: PI * diameter * length / clearance, boundary_coefficient }
+    }
+
+    /// Force (N) opposing `velocity` (m/s) at oil viscosity `viscosity` (Pa.s) with the lateral
+    /// force `side_load` (N): Petroff shear plus boundary friction, whose sign is regularised
+    /// over `regularisation` (m/s, see [`crate::piston_friction::regularised_sign`]).
+    pub fn force(&self, viscosity: f64, velocity: f64, side_load: f64, regularisation: f64) -> f64 {
+        viscosity * self.petroff_area_over_clearance * velocity
+            + self.boundary_coefficient * side_load.abs() * regularised_sign(velocity, regularisation)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -773,5 +805,22 @@ mod tests {
         assert!(close(m.at_cam(1.5), 0.09 + 2.25 * 0.075, 1e-15));
         assert!(close(m.at_cam(1.0), 0.165, 1e-15));
         assert_eq!(spring_force(250.0, 30e3, 0.008), 490.0);
+    }
+
+    #[test]
+    fn sleeve_friction_is_petroff_shear_plus_boundary_on_the_side_load() {
+        // A 6 mm stem in a 40 mm guide with 20 um clearance: pi D L / c = 0.0377 m.
+        let guide = SleeveFriction::new(6e-3, 40e-3, 20e-6, 0.0);
+        assert!(close(guide.petroff_area_over_clearance, PI * 6e-3 * 40e-3 / 20e-6, 1e-15));
+        // 10 mPa.s at 2 m/s: 0.01 * 37.70 m * 2 = 0.754 N, odd in the velocity.
+        let f = guide.force(0.01, 2.0, 500.0, 1e-3);
+        assert!(close(f, 0.01 * PI * 6e-3 * 40e-3 / 20e-6 * 2.0, 1e-15));
+        assert_eq!(guide.force(0.01, -2.0, 500.0, 1e-3), -f);
+        // A bore adds mu_b |F_side| against the sliding, whichever side the load is on.
+        let bore = SleeveFriction::new(30e-3, 20e-3, 30e-6, 0.1);
+        let shear = bore.force(0.01, 1.0, 0.0, 1e-3);
+        let loaded = bore.force(0.01, 1.0, -200.0, 1e-3);
+        assert!(close(loaded - shear, 0.1 * 200.0 * 1.0 / 1.0f64.hypot(1e-3), 1e-12));
+        assert_eq!(bore.force(0.01, 0.0, 200.0, 1e-3), 0.0);
     }
 }

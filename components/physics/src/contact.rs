@@ -605,6 +605,23 @@ pub fn penalty_contact_force(
     (stiffness * penetration.powf(exponent) + damping * penetration_rate).max(0.0)
 }
 
+/// Penetration (m) at which the penalty contact of [`penalty_contact_force`] carries `force` (N)
+/// at rest: `p = (F / k)^(1/e)`; 0 for no load.
+pub fn penalty_static_penetration(stiffness: f64, exponent: f64, force: f64) -> f64 {
+    if force > 0.0 {
+        (force / stiffness).powf(1.0 / exponent)
+    } else {
+        0.0
+    }
+}
+
+/// Tangent stiffness (N/m) of the penalty contact of [`penalty_contact_force`] at rest under
+/// `force` (N): `dF/dp = e k p^(e-1)` at the static penetration, `e k (F / k)^((e-1)/e)` (`k`
+/// itself for the linear contact, `e = 1`).
+pub fn penalty_tangent_stiffness(stiffness: f64, exponent: f64, force: f64) -> f64 {
+    exponent * stiffness * (force / stiffness).powf((exponent - 1.0) / exponent)
+}
+
 /// Signed friction coefficient of the stick-slip law of 000 eq 3 at slip velocity `v`:
 /// `STEP(v, -v_s, -1, v_s, 1) STEP(|v|, v_s, mu_s, v_tr, mu_d)`, with the stiction transition
 /// velocity `v_s`, static coefficient `mu_s`, friction transition velocity `v_tr > v_s` and
@@ -909,5 +926,22 @@ mod tests {
         assert_eq!(mu(0.01), 0.15);
         assert!(mu(0.005) > 0.0 && mu(0.005) < 0.15);
         assert_eq!(mu(-0.03), -mu(0.03));
+    }
+
+    #[test]
+    fn penalty_static_penetration_and_tangent_stiffness_invert_the_force() {
+        for (k, e) in [(2e7, 1.0), (3e9, 1.5), (1e12, 2.2)] {
+            let p = penalty_static_penetration(k, e, 800.0);
+            assert!(rel(penalty_contact_force(k, e, 0.0, 1e-5, p, 0.0), 800.0) < 1e-12, "{k} {e}");
+            // The tangent stiffness is the slope of the force at that penetration.
+            let h = 1e-6 * p;
+            let slope = (penalty_contact_force(k, e, 0.0, 1e-5, p + h, 0.0)
+                - penalty_contact_force(k, e, 0.0, 1e-5, p - h, 0.0))
+                / (2.0 * h);
+            assert!(rel(penalty_tangent_stiffness(k, e, 800.0), slope) < 1e-6, "{k} {e}");
+        }
+        assert_eq!(penalty_tangent_stiffness(2e7, 1.0, 800.0), 2e7);
+        assert_eq!(penalty_static_penetration(2e7, 1.0, 0.0), 0.0);
+        assert_eq!(penalty_static_penetration(2e7, 1.0, -5.0), 0.0);
     }
 }

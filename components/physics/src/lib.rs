@@ -13,6 +13,7 @@ pub mod flow_factors;
 pub mod kinematics;
 pub mod mobility;
 pub mod mobility_table;
+pub mod ode;
 pub mod oil;
 pub mod piston_dynamics;
 pub mod piston_friction;

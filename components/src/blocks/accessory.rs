@@ -315,10 +315,7 @@ mod tests {
         assert!(alternator.take_warnings().is_empty());
         // At rest: no power, no drag, no warning.
         let v = at(&mut alternator, 0.0);
-        assert_eq!(
-            (v.get(OUT.friction_power), v.get(OUT.drag_torque)),
-            (0.0, 0.0)
-        );
+        assert_eq!((v.get(OUT.friction_power), v.get(OUT.drag_torque)), (0.0, 0.0));
     }
 
     #[test]
@@ -370,7 +367,9 @@ mod tests {
 
     #[test]
     fn bad_specs_name_the_parameter() {
-        let e = TestBuild::new(&TYPE.example.replace("[1500 rpm, 4000 rpm, 8000 rpm]", "[1500 rpm, 8000 rpm, 4000 rpm]")).error();
+        let e =
+            TestBuild::new(&TYPE.example.replace("[1500 rpm, 4000 rpm, 8000 rpm]", "[1500 rpm, 8000 rpm, 4000 rpm]"))
+                .error();
         assert_eq!(e.param.as_deref(), Some("power_table.speeds"));
         assert!(e.message.contains("increase strictly"), "{}", e.message);
         let e = TestBuild::new(&TYPE.example.replace("[150 W, 300 W, 600 W]", "[150 W, 300 W]")).error();
@@ -383,12 +382,15 @@ mod tests {
         assert_eq!(e.param.as_deref(), Some("drive_ratio"));
         let e = TestBuild::new(&TYPE.example.replace("drive_efficiency: 0.95", "drive_efficiency: 0")).error();
         assert_eq!(e.param.as_deref(), Some("drive_efficiency"));
-        let e = TestBuild::new(&format!("{}power_polynomial:\n  speed_unit: rpm\n  coefficients: [1]\n", TYPE.example)).error();
+        let e = TestBuild::new(&format!("{}power_polynomial:\n  speed_unit: rpm\n  coefficients: [1]\n", TYPE.example))
+            .error();
         assert!(e.message.contains("both"), "{}", e.message);
         let e = TestBuild::new("type: accessory\ndrive_ratio: 1\n").error();
         assert!(e.valid.as_deref().unwrap_or("").contains("exactly one"), "{e:?}");
-        let e =
-            TestBuild::new("type: accessory\ndrive_ratio: 1\npower_polynomial:\n  speed_unit: rpm\n  coefficients: []\n").error();
+        let e = TestBuild::new(
+            "type: accessory\ndrive_ratio: 1\npower_polynomial:\n  speed_unit: rpm\n  coefficients: []\n",
+        )
+        .error();
         assert_eq!(e.param.as_deref(), Some("power_polynomial.coefficients"));
         // The drive ratio is required: the table is in the accessory's own speed.
         let err = serde_yaml::from_str::<Box<dyn BlockSpec>>(

@@ -255,7 +255,10 @@ pub mod oil_pump {
             let relief_pressure = require_positive("relief_pressure", self.relief_pressure.si())?;
             let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
             let oil = ctx.oil("oil", &self.oil)?;
-            Ok(Driven::boxed(drive, OilPump { coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 }, relief_pressure, oil }))
+            Ok(Driven::boxed(
+                drive,
+                OilPump { coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 }, relief_pressure, oil },
+            ))
         }
 
         fn oil_ref(&self) -> Option<&str> {
@@ -304,12 +307,9 @@ pub mod coolant_pump {
     use schemars::JsonSchema;
     use serde::{Deserialize, Serialize};
 
-    use super::{check_drive, crank_speed, drag_torque, one, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
-    use crate::block::BlockType;
-    use crate::block::{
-        require_positive, Block, BlockError, BlockSpec, BuildContext, BuildError, FrictionGroup, Inputs, Interface,
-        Outputs, Quantity, StepContext,
-    };
+    use super::{CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
+    use crate::block::{require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext, BuildError, Quantity};
+    use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad};
     use crate::physics::pumps::{self, CoolantPumpCoefficients};
     use crate::units::{Ratio, Viscosity};
 
@@ -399,14 +399,14 @@ pub mod fuel_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{
-        check_drive, crank_speed, drag_torque, load_input, one, rail_pressure_at, RailMapSpec, RailPressure, WarnOnce,
-        CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD, PUMP_SPEED,
+        load_input, rail_pressure_at, RailMapSpec, RailPressure, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD,
+        PUMP_SPEED,
     };
-    use crate::block::BlockType;
     use crate::block::{
-        require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockWarning, BuildContext,
-        BuildError, EngineMode, FrictionGroup, Inputs, Interface, Outputs, Quantity, StepContext,
+        require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockType, BlockWarning,
+        BuildContext, BuildError, EngineMode, Quantity,
     };
+    use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad, WarnOnce};
     use crate::physics::pumps;
     use crate::units::{Mass, Pressure, Ratio, Viscosity};
 
@@ -557,14 +557,13 @@ pub mod common_rail_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{
-        check_drive, crank_speed, drag_torque, load_input, one, rail_pressure_at, RailMapSpec, RailPressure, WarnOnce,
-        CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD, PUMP_SPEED,
+        load_input, rail_pressure_at, RailMapSpec, RailPressure, CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, LOAD,
+        PUMP_SPEED,
     };
-    use crate::block::BlockType;
     use crate::block::{
-        require_positive, Block, BlockError, BlockSpec, BlockWarning, BuildContext, BuildError, FrictionGroup, Inputs,
-        Interface, Outputs, Quantity, StepContext,
+        require_positive, Block, BlockError, BlockSpec, BlockType, BlockWarning, BuildContext, BuildError, Quantity,
     };
+    use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad, WarnOnce};
     use crate::physics::pumps::{self, COMMON_RAIL_DELIVERY_PER_REVOLUTION_004};
     use crate::units::{Pressure, Ratio, Volume};
 
@@ -631,10 +630,7 @@ pub mod common_rail_pump {
                 require_positive("delivery_per_revolution", self.delivery_per_revolution.si())?;
             let rail = RailPressure::build(self.rail_pressure, self.rail_map.as_ref())?;
             let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
-            Ok(Driven::boxed(
-                drive,
-                CommonRailPump { delivery_per_revolution, rail, map_warning: WarnOnce::default() },
-            ))
+            Ok(Driven::boxed(drive, CommonRailPump { delivery_per_revolution, rail, map_warning: WarnOnce::default() }))
         }
     }
 
