@@ -25,7 +25,8 @@
 //!      driven::schema::<Spec>)`;
 //!    - `#[typetag::serde(name = "<tag>")] impl BlockSpec for Spec` whose `build` validates the
 //!      spec, calls [`Drive::new`] and returns [`Driven::boxed`];
-//!    - its tests, through [`crate::test_support`] and this module's `tests::check_catalogue`.
+//!    - its tests, through `crate::test_support` (`TestBuild`, `evaluate_at`) and this module's
+//!      `tests::check_catalogue` and `tests::check_energy`.
 //! 2. Add `pub mod <name>;` to `blocks/mod.rs` (Rust declares every module in its parent).
 //! 3. Add `crate::blocks::<name>::TYPE,` to the list in `registry.rs` (the catalogue `list`,
 //!    `schema` and the registry test read; the registry test then builds and round-trips the
@@ -314,6 +315,72 @@ pub(crate) mod tests {
         assert!(printed.starts_with(&format!("type: {}", ty.tag)), "{printed}");
         let again: Box<dyn BlockSpec> = serde_yaml::from_str(&printed).unwrap();
         assert_eq!(serde_yaml::to_string(&again).unwrap(), printed);
+    }
+
+    /// The smallest driven type: a constant shaft power, its own input scaling it.
+    mod constant {
+        use crate::block::{BlockError, Quantity};
+        use crate::blocks::driven::{DrivenPorts, Shaft, ShaftLoad};
+
+        crate::ports! {
+            inputs {
+                crank_speed: input(Quantity::AngularVelocity, "crankshaft speed"),
+                scale: optional(Quantity::Dimensionless, f64::NAN, "power scale; open = 1"),
+            }
+            outputs {
+                shaft_speed: diagnostic(Quantity::AngularVelocity, "driven speed"),
+                friction_power: friction_power("power from the crankshaft"),
+                drag_torque: output(Quantity::Torque, "friction_power / crank_speed"),
+                scaled: diagnostic(Quantity::Dimensionless, "the scale used"),
+            }
+        }
+
+        pub(super) struct Constant(pub f64);
+
+        impl ShaftLoad for Constant {
+            const PORTS: DrivenPorts = DrivenPorts {
+                table: PORTS,
+                crank_speed: IN.crank_speed,
+                friction_power: OUT.friction_power,
+                drag_torque: OUT.drag_torque,
+                speed: OUT.shaft_speed,
+            };
+
+            fn shaft_power(&mut self, shaft: &mut Shaft<'_, '_>) -> Result<f64, BlockError> {
+                let scale = shaft.input_or(IN.scale, 1.0);
+                shaft.set(OUT.scaled, scale);
+                Ok(if shaft.speed == 0.0 { 0.0 } else { scale * self.0 })
+            }
+        }
+    }
+
+    #[test]
+    fn driven_refers_the_shaft_power_through_the_drive_to_the_crank() {
+        use super::{Drive, Driven, ShaftLoad};
+        use crate::test_support::operating_point;
+        use crate::units::Ratio;
+        let ports = <constant::Constant as ShaftLoad>::PORTS;
+        let drive = Drive::new(Ratio(2.5), Ratio(0.8)).unwrap();
+        let mut block = Driven::boxed(drive, constant::Constant(400.0));
+        assert_eq!(block.default_group(), Some(FrictionGroup::Auxiliaries));
+        assert_eq!(block.interface().sections.len(), 1);
+        // 400 W at the shaft through a 0.8 drive: 500 W from the crankshaft at 100 rad/s, 5 N.m;
+        // the shaft turns at 250 rad/s.
+        let v = evaluate_at(block.as_mut(), operating_point(100.0), &[100.0, f64::NAN]).unwrap();
+        check_energy(&v, &ports, 100.0);
+        assert_eq!(v.get(ports.friction_power), 500.0);
+        assert_eq!(v.get(ports.drag_torque), 5.0);
+        assert_eq!(v.get(ports.speed), 250.0);
+        assert_eq!(v.get(constant::OUT.scaled), 1.0);
+        let v = evaluate_at(block.as_mut(), operating_point(100.0), &[100.0, 0.5]).unwrap();
+        assert_eq!(v.get(ports.friction_power), 250.0);
+        // At rest no loss; a non-finite speed is an error.
+        let v = evaluate_at(block.as_mut(), operating_point(100.0), &[0.0, f64::NAN]).unwrap();
+        assert_eq!((v.get(ports.friction_power), v.get(ports.drag_torque)), (0.0, 0.0));
+        assert!(evaluate_at(block.as_mut(), operating_point(100.0), &[f64::NAN, f64::NAN]).is_err());
+        // The drive's checks name their parameter.
+        assert_eq!(Drive::new(Ratio(0.0), Ratio(1.0)).unwrap_err().param.as_deref(), Some("drive_ratio"));
+        assert_eq!(Drive::new(Ratio(1.0), Ratio(1.5)).unwrap_err().param.as_deref(), Some("drive_efficiency"));
     }
 
     #[test]

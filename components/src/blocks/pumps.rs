@@ -131,7 +131,7 @@ fn rail_pressure_at(rail: &RailPressure, warning: &mut WarnOnce, speed: f64, loa
     lookup.value
 }
 
-/// The `load` input `load` (open: NaN, the operating point's load), which must be finite.
+/// Check the value of the `load` input (the operating point's load when open): it must be finite.
 fn load_input(load: f64) -> Result<f64, BlockError> {
     if load.is_finite() {
         Ok(load)

@@ -67,9 +67,9 @@
 //! # Layout
 //!
 //! `spec` holds the YAML spec types, `build` validates a spec into the runtime parts, `runtime`
-//! the built block ([`runtime::ValveTrain`], generic over its contact fidelity) with the train's
+//! the built block (`runtime::ValveTrain`, generic over its contact fidelity) with the train's
 //! kinematics and friction common to both fidelities, and one file per `contact:` fidelity behind
-//! the one private trait [`runtime::Contact`]: `kinematic` (the follower follows the cam) and
+//! the one private trait `runtime::Contact`: `kinematic` (the follower follows the cam) and
 //! `penalty` (penalty contact with the valve's motion as states). The pure physics is in
 //! [`crate::physics::cam`] (lift, follower geometry, masses, spring, guide friction),
 //! [`crate::physics::contact`] (lubricated line contact, penalty force, stick-slip) and
