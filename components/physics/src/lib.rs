@@ -2,6 +2,7 @@
 //! function states its form and source (reference prefix and equation number).
 
 pub mod asperity;
+pub mod beam;
 pub mod cam;
 pub mod contact;
 pub mod cylinder_pressure;
@@ -12,6 +13,7 @@ pub mod flow_factors;
 pub mod kinematics;
 pub mod mobility;
 pub mod mobility_table;
+pub mod ode;
 pub mod oil;
 pub mod piston_dynamics;
 pub mod piston_friction;
