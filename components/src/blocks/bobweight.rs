@@ -165,7 +165,7 @@ mod tests {
 
     #[test]
     fn a_negative_mass_is_a_parameter_error() {
-        let err = crate::blocks::pumps::tests::build_err("type: bobweight\nmass: -1 kg\ncrank_radius: 50 mm\n");
+        let err = crate::test_support::TestBuild::new("type: bobweight\nmass: -1 kg\ncrank_radius: 50 mm\n").error();
         assert_eq!(err.param.as_deref(), Some("mass"));
     }
 }

@@ -668,7 +668,7 @@ pub mod common_rail_pump {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::{common_rail_pump, coolant_pump, fuel_pump, oil_pump};
     use crate::block::{BlockSpec, BuildError, EngineMode, OperatingPoint};
     use crate::blocks::driven::tests::{check_catalogue, check_energy, rel, rpm};
@@ -698,8 +698,8 @@ pub(crate) mod tests {
         TestBuild::new(yaml).oil("oil", ten_millipascal_oil())
     }
 
-    /// The build error of a pump spec (also used by `blocks::bobweight`'s tests).
-    pub(crate) fn build_err(yaml: &str) -> BuildError {
+    /// The build error of a pump spec.
+    fn build_err(yaml: &str) -> BuildError {
         pump(yaml).error()
     }
 
