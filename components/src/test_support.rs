@@ -240,3 +240,40 @@ impl BlockStepper {
         self.output_offsets[self.block.interface().output(port)]
     }
 }
+
+impl TestBuild {
+    /// Build and wrap in a [`BlockStepper`] at the operating point's speed, stepping
+    /// `step_angle` (rad) of crank angle.
+    pub fn stepper(&self, step_angle: f64) -> BlockStepper {
+        BlockStepper::new(self.build(), self.operating_point.speed, step_angle)
+    }
+}
+
+/// SAE 15W-40 "A" of 003 app. A.2 (k = 0.1223 cSt, theta1 = 933.46, theta2 = 103.89,
+/// mu_inf/mu_0 = 0.9) with 870 kg/m3 at 15 degC falling 6.4e-4 per K and 2e-8 1/Pa: the oil of
+/// the ring-pack and skirt tests' hand values.
+pub(crate) fn sae_15w40_a() -> Oil {
+    use crate::physics::oil::{LinearDensity, Vogel};
+    Oil {
+        name: "15W-40".into(),
+        vogel: Vogel { k: 0.1223e-6, theta1: 933.46, theta2: 103.89 },
+        density: LinearDensity { rho_ref: 870.0, t_ref: 288.15, alpha: 6.4e-4 },
+        high_shear_ratio: 0.9,
+        pressure_viscosity: 2.0e-8,
+    }
+}
+
+/// Motored four-stroke cylinder pressure at crank angle `th` (0 = firing TDC) of the slider
+/// crank `crank`: polytropic compression and expansion (n = 1.35, CR 18, 1 bar at BDC) with the
+/// valves closed, 1 bar in the gas-exchange strokes; `scale` multiplies the part above 1 bar.
+pub(crate) fn motored_pressure(crank: &crate::physics::kinematics::SliderCrank, th: f64, scale: f64) -> f64 {
+    let stroke = crank.stroke();
+    let clearance = stroke / 17.0;
+    let z = crank.piston_position(th);
+    let deg = th.to_degrees().rem_euclid(720.0);
+    if (180.0..540.0).contains(&deg) {
+        1e5
+    } else {
+        1e5 + scale * 1e5 * (((stroke + clearance) / (clearance + z)).powf(1.35) - 1.0)
+    }
+}

@@ -85,6 +85,18 @@ impl DutyParameterCurve {
             self.coefficient * duty.powf(self.exponent)
         }
     }
+
+    /// Lubrication regime at duty parameter `duty`: 0 hydrodynamic (`D >= D_cr`, 004 eq 1), 1
+    /// boundary/mixed (`0 < D < D_cr`, 004 eq 3), 2 at rest (`D = 0`, dry friction).
+    pub fn regime(&self, duty: f64) -> f64 {
+        if duty == 0.0 {
+            2.0
+        } else if duty < self.critical_duty {
+            1.0
+        } else {
+            0.0
+        }
+    }
 }
 
 /// Duty parameter `D = eta |V| / (F_N/L)` (004 eq 2): `viscosity` in Pa.s, `speed` in m/s (its
@@ -243,6 +255,13 @@ mod tests {
     use super::*;
 
     const C: DutyParameterCurve = DutyParameterCurve::RING_004;
+
+    #[test]
+    fn regime_by_duty_parameter() {
+        assert_eq!(C.regime(0.0), 2.0);
+        assert_eq!(C.regime(0.5e-4), 1.0);
+        assert_eq!(C.regime(1e-4), 0.0);
+    }
 
     #[test]
     fn critical_friction_is_the_published_value() {

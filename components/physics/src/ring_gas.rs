@@ -166,6 +166,44 @@ impl RingPackGas {
     }
 }
 
+/// Gauge pressures around one ring, Pa: on its face above and below it, and in its groove
+/// behind it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RingPressures {
+    /// Above the ring (the cylinder for the top ring, else the land above).
+    pub above: f64,
+    /// Below the ring (the land below, the crankcase for the last ring).
+    pub below: f64,
+    /// Behind the ring, in its groove.
+    pub behind: f64,
+}
+
+/// The pressures around every ring of the fixed-fraction gas model for a cylinder pressure
+/// `gauge` above the crankcase (>= 0): behind ring r the fraction `fractions[r]` of it, above
+/// ring r the cylinder's for the top ring and the one behind it for the others, below ring r the
+/// one behind ring r+1 (the crankcase's below the last).
+pub fn fixed_fraction_pressures(fractions: &[f64], gauge: f64, out: &mut Vec<RingPressures>) {
+    let count = fractions.len();
+    for r in 0..count {
+        let behind = fractions[r] * gauge;
+        let above = if r == 0 { gauge } else { behind };
+        let below = if r + 1 < count { fractions[r + 1] * gauge } else { 0.0 };
+        out.push(RingPressures { above, below, behind });
+    }
+}
+
+/// The pressures around each of `count` rings of the orifice gas model for a cylinder pressure
+/// `gauge` above the crankcase (>= 0) and the absolute land pressures `lands` (`count - 1`, top
+/// first): each ring sits on the lower flank of its groove, so the groove behind it is open to
+/// the gas above (001 ch 5.2: rings seated on the groove bottom).
+pub fn land_ring_pressures(count: usize, gauge: f64, lands: &[f64], crankcase: f64, out: &mut Vec<RingPressures>) {
+    for r in 0..count {
+        let above = if r == 0 { gauge } else { (lands[r - 1] - crankcase).max(0.0) };
+        let below = if r + 1 < count { (lands[r] - crankcase).max(0.0) } else { 0.0 };
+        out.push(RingPressures { above, below, behind: above });
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -225,5 +263,19 @@ mod tests {
             assert!(lands.iter().all(|p| *p >= pk * (1.0 - 1e-9) && *p <= peak), "{lands:?}");
         }
         assert!(lands.iter().all(|p| rel(*p, pk) < 1e-3), "{lands:?}");
+    }
+
+    #[test]
+    fn pressures_around_the_rings() {
+        let mut out = Vec::new();
+        fixed_fraction_pressures(&[1.0, 0.25, 0.0], 40e5, &mut out);
+        assert_eq!(out[0], RingPressures { above: 40e5, below: 10e5, behind: 40e5 });
+        assert_eq!(out[1], RingPressures { above: 10e5, below: 0.0, behind: 10e5 });
+        assert_eq!(out[2], RingPressures { above: 0.0, below: 0.0, behind: 0.0 });
+        out.clear();
+        land_ring_pressures(3, 40e5, &[11e5, 2e5], 1e5, &mut out);
+        assert_eq!(out[0], RingPressures { above: 40e5, below: 10e5, behind: 40e5 });
+        assert_eq!(out[1], RingPressures { above: 10e5, below: 1e5, behind: 10e5 });
+        assert_eq!(out[2], RingPressures { above: 1e5, below: 0.0, behind: 1e5 });
     }
 }

@@ -6,6 +6,7 @@ pub mod accessory;
 pub mod bearing_thermal;
 pub mod bobweight;
 pub mod camshaft;
+pub mod common;
 pub mod conrod;
 pub mod crankshaft;
 pub mod cylinder;

@@ -1,0 +1,435 @@
+//! Fidelity `mixed`: mixed lubrication per ring (001 ch 5.2, 002 eqs 3-10) from
+//! [`crate::physics::ring_film`]: each ring's minimum film and its rate are states, advanced
+//! implicitly in `end_step` by backward Euler on the radial force balance (and, for a twisting
+//! ring, its section's twist on the moment balance), with the gas of [`gas`], the liner
+//! temperature and the liner's oil film of [`crate::physics::liner`]. Built in [`build`].
+
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+use crate::block::{show, BlockError, BlockWarning, Cost, Inputs, Interface, Outputs, Quantity, StepContext};
+use crate::blocks::common::oil_viscosity;
+use crate::physics::liner::{film_regime, LinerFilm, LinerTemperature};
+use crate::physics::oil::Oil;
+use crate::physics::piston_friction::regularised_sign;
+use crate::physics::ring_film::{
+    implicit_step, FaceConditions, FaceWorkspace, FilmLimits, FilmSurface, RingFace, RingTwist, SolverLimits,
+};
+use crate::physics::ring_load::{radial_load_per_length, ThermalExpansion};
+
+use self::gas::MixedGas;
+use super::{Pack, RingModel};
+
+mod build;
+mod gas;
+#[cfg(test)]
+mod tests;
+
+/// One ring of fidelity `mixed`.
+#[derive(Clone, Debug)]
+struct MixedRing {
+    name: String,
+    face: RingFace,
+    surface: FilmSurface,
+    /// Tangential force at the reference state, N.
+    tension: f64,
+    /// `K_T`, N/m (0 without a radial thickness).
+    stiffness: f64,
+    /// Height the back pressure acts on times `d_i/d`, m.
+    back_height: f64,
+    /// Top edge below the top ring's top edge, m.
+    position: f64,
+    fully_flooded: bool,
+    limits: FilmLimits,
+    twist: Option<RingTwist>,
+}
+
+/// Fidelity `mixed`, built.
+#[derive(Clone, Debug)]
+pub(super) struct MixedModel {
+    rings: Vec<MixedRing>,
+    oil: Arc<Oil>,
+    boundary_friction: f64,
+    supply_film: f64,
+    liner_temperature: LinerTemperature,
+    gas: MixedGas,
+    /// The ring's thermal growth against the bore.
+    thermal: Option<ThermalExpansion>,
+    solver: SolverLimits,
+    gas_iterations: usize,
+    initial_films: Vec<f64>,
+    workspaces: Vec<FaceWorkspace>,
+    liner: Option<LinerFilm>,
+    /// Inputs `(velocity, cylinder pressure, temperature, piston position)` of the last step.
+    previous: Option<[f64; 4]>,
+    /// Warnings already raised, per ring: film at the upper bound, at the lower bound.
+    warned: Vec<[bool; 2]>,
+    /// Index of the first twist state (`twist[r]`, then `twist_rate[r]`), when a ring twists.
+    twist_states: Option<usize>,
+}
+
+/// One ring's friction, for the outputs.
+#[derive(Clone, Copy, Debug, Default)]
+struct RingResult {
+    hydrodynamic: f64,
+    asperity: f64,
+    film_left: f64,
+    radial_load: f64,
+}
+
+/// Cost of one `compute` of fidelity `mixed` per land, us. Measured with the default numerics
+/// (31 nodes per land) on the MD13 pack of the tests (3 rings, 4 lands; motored, 1200 and
+/// 2400 rpm, 0.5 deg steps) with the crate built at opt-level 3 on the 2-core development
+/// machine: 3.3 us per compute (flooded). A whole simulator step (two computes for Heun's
+/// predictor and corrector, then the implicit `end_step`) took 17.6 us flooded, 20.5 us with the
+/// orifice gas model, 26-29 us starved (5.7 us per compute).
+const MIXED_MICROS_PER_LAND: f64 = 0.85;
+/// As [`MIXED_MICROS_PER_LAND`] with a starved supply (meniscus iterations).
+const MIXED_STARVED_MICROS_PER_LAND: f64 = 1.45;
+
+impl MixedModel {
+    /// Radial load per unit circumference of ring `r` at film `h` (N/m): elastic (with the
+    /// stiffness and thermal terms of 001 ch 5.2.6) and back pressure.
+    fn load(&self, r: usize, h: f64, temperature: f64, behind: f64, bore: f64) -> f64 {
+        let ring = &self.rings[r];
+        let growth = self.thermal.map_or(0.0, |t| t.growth(temperature));
+        radial_load_per_length(ring.tension, ring.stiffness, growth, h, bore, behind, ring.back_height)
+    }
+
+    /// Liner position of the centre and leading edge of ring `r`, for piston position `z` and
+    /// motion direction `speed`.
+    fn liner_positions(&self, r: usize, z: f64, speed: f64) -> (f64, f64, f64) {
+        let ring = &self.rings[r];
+        let top = z + ring.position;
+        let bottom = top + ring.face.axial_width;
+        let centre = 0.5 * (top + bottom);
+        let leading = if speed >= 0.0 { top } else { bottom };
+        let trailing = if speed >= 0.0 { bottom } else { top };
+        (centre, leading, trailing)
+    }
+
+    /// The oil film ahead of ring `r`'s leading edge (starved supply), `None` when flooded.
+    fn supply(&self, r: usize, leading: f64, speed: f64) -> Option<f64> {
+        match &self.liner {
+            Some(liner) if !self.rings[r].fully_flooded => {
+                // The cell just ahead of the leading edge.
+                let ahead = if speed >= 0.0 { leading - 0.5 * liner.cell } else { leading + 0.5 * liner.cell };
+                Some(liner.at(ahead))
+            }
+            _ => None,
+        }
+    }
+
+    /// `compute`: the film of every ring at its state.
+    fn compute_mixed(
+        &mut self,
+        pack: &Pack,
+        ctx: &StepContext,
+        x: &[f64],
+        inputs: Inputs<'_>,
+        outputs: &mut Outputs<'_>,
+    ) -> Result<f64, BlockError> {
+        let io = &pack.io;
+        let n = self.rings.len();
+        let velocity = inputs.get(io.in_velocity);
+        let p_cylinder = inputs.get(io.in_gas_pressure);
+        let uniform = inputs.get_or(io.in_oil_temperature, ctx.operating_point.oil_temperature);
+        let z = inputs.get(io.in_piston_position);
+        let (bore, crankcase, regularisation) = (pack.bore, pack.crankcase_pressure, pack.regularisation_velocity);
+        let m = self;
+        let mut pressures = Vec::with_capacity(n);
+        let land_end = m.twist_states.unwrap_or(x.len());
+        m.pressures(p_cylinder, &x[2 * n..land_end], crankcase, &mut pressures);
+        let direction = regularised_sign(velocity, regularisation);
+        let circumference = PI * bore;
+        let mut total = 0.0;
+        let mut results = vec![RingResult::default(); n];
+        for r in 0..n {
+            let (h, hdot) = (x[r], x[n + r]);
+            let (centre, leading, _) = m.liner_positions(r, z, velocity);
+            let temperature = m.liner_temperature.at(centre, uniform);
+            let viscosity = oil_viscosity(&m.oil, temperature)?;
+            let p = pressures[r];
+            let conditions = FaceConditions {
+                speed: velocity,
+                viscosity,
+                p_above: p.above,
+                p_below: p.below,
+                p_between: p.behind,
+                supply: m.supply(r, leading, velocity),
+            };
+            let twist = match (m.twist_states, m.rings[r].twist) {
+                (Some(k), Some(_)) => {
+                    let theta = x[k + r];
+                    if m.rings[r].face.twist() != theta {
+                        m.rings[r].face.set_twist(theta);
+                    }
+                    theta
+                }
+                _ => 0.0,
+            };
+            let ring = &m.rings[r];
+            let s = ring.face.solve(h, hdot, &conditions, Some(&ring.surface), &m.solver, &mut m.workspaces[r]);
+            // The film drags the ring along +x (down) by `shear`: -shear along +y.
+            let result = RingResult {
+                hydrodynamic: -s.shear * circumference,
+                asperity: -direction * m.boundary_friction * s.contact_load * circumference,
+                film_left: s.film_left,
+                radial_load: m.load(r, h, temperature, p.behind, bore) * circumference,
+            };
+            let force = result.hydrodynamic + result.asperity;
+            outputs.set(io.out_ring_force[r], force);
+            outputs.set(io.out_hydrodynamic[r], result.hydrodynamic);
+            outputs.set(io.out_asperity[r], result.asperity);
+            outputs.set(io.out_min_film[r], h);
+            outputs.set(io.out_regime[r], film_regime(h / ring.surface.sigma));
+            outputs.set(io.out_film_left[r], result.film_left);
+            outputs.set(io.out_twist[r], twist);
+            results[r] = result;
+            total += force;
+        }
+        let top = results[0];
+        let coefficient =
+            if top.radial_load > 0.0 { (top.hydrodynamic + top.asperity).abs() / top.radial_load } else { f64::NAN };
+        outputs.set(io.out_friction_coefficient, coefficient);
+        Ok(total)
+    }
+
+    /// `end_step`: gas, then every ring's film by backward Euler, then the
+    /// liner film.
+    fn end_step_mixed(
+        &mut self,
+        pack: &Pack,
+        ctx: &StepContext,
+        x: &mut [f64],
+        inputs: Inputs<'_>,
+        warnings: &mut Vec<BlockWarning>,
+    ) -> Result<(), BlockError> {
+        let io = &pack.io;
+        let n = self.rings.len();
+        let now = [
+            inputs.get(io.in_velocity),
+            inputs.get(io.in_gas_pressure),
+            inputs.get_or(io.in_oil_temperature, ctx.operating_point.oil_temperature),
+            inputs.get(io.in_piston_position),
+        ];
+        let (bore, crankcase) = (pack.bore, pack.crankcase_pressure);
+        let m = self;
+        // The inputs at the end of the step, extrapolated linearly from this step and the last.
+        let next = match m.previous {
+            Some(before) => {
+                let mut e = [0.0; 4];
+                for k in 0..4 {
+                    e[k] = 2.0 * now[k] - before[k];
+                }
+                e[1] = e[1].max(0.0);
+                e[2] = e[2].max(1.0);
+                e[3] = e[3].max(0.0);
+                e
+            }
+            None => now,
+        };
+        m.previous = Some(now);
+        let dt = ctx.step_time;
+        let [velocity, p_cylinder, uniform, z] = next;
+        let land_end = m.twist_states.unwrap_or(x.len());
+        if let MixedGas::Orifice(gas) = &m.gas {
+            let lands = &mut x[2 * n..land_end];
+            gas.implicit_update(lands, p_cylinder, crankcase, dt, m.gas_iterations).map_err(BlockError::new)?;
+        }
+        let mut pressures = Vec::with_capacity(n);
+        m.pressures(p_cylinder, &x[2 * n..land_end], crankcase, &mut pressures);
+        let direction = regularised_sign(velocity, pack.regularisation_velocity);
+        let order: Vec<usize> = if velocity >= 0.0 { (0..n).collect() } else { (0..n).rev().collect() };
+        let moving_down = next[3] >= now[3];
+        for r in order {
+            let (h, hdot) = (x[r], x[n + r]);
+            let (centre, leading, _) = m.liner_positions(r, z, velocity);
+            let temperature = m.liner_temperature.at(centre, uniform);
+            let viscosity = oil_viscosity(&m.oil, temperature)?;
+            let p = pressures[r];
+            let conditions = FaceConditions {
+                speed: velocity,
+                viscosity,
+                p_above: p.above,
+                p_below: p.below,
+                p_between: p.behind,
+                supply: m.supply(r, leading, velocity),
+            };
+            let guess = (h + hdot * dt).clamp(0.5 * h, 2.0 * h);
+            let mut workspace = std::mem::take(&mut m.workspaces[r]);
+            let twisting = match (m.twist_states, m.rings[r].twist) {
+                (Some(k), Some(twist)) => Some((k, twist)),
+                _ => None,
+            };
+            let step = if let Some((k, twist)) = twisting {
+                // The twist by backward Euler, each trial twist with its own implicit film step.
+                let mut face = std::mem::take(&mut m.rings[r].face);
+                let model: &MixedModel = m;
+                let ring = &model.rings[r];
+                let result = twist.step(x[k + r], x[k + n + r], dt, |theta| {
+                    face.set_twist(theta);
+                    let step = implicit_step(
+                        &face,
+                        Some(&ring.surface),
+                        &mut workspace,
+                        h,
+                        guess,
+                        dt,
+                        &conditions,
+                        |film: f64| model.load(r, film, temperature, p.behind, bore),
+                        &ring.limits,
+                        &model.solver,
+                    )?;
+                    let s = &step.solution;
+                    let friction = s.shear + direction * model.boundary_friction * s.contact_load;
+                    Ok((twist.applied_moment(s, friction, p.above, p.below), step))
+                });
+                let name = ring.name.clone();
+                let result = result.map_err(|e| BlockError::new(format!("ring `{name}`: {e}")));
+                if let Ok(t) = &result {
+                    face.set_twist(t.theta);
+                }
+                m.rings[r].face = face;
+                let t = result?;
+                x[k + r] = t.theta;
+                x[k + n + r] = t.rate;
+                t.payload
+            } else {
+                let model: &MixedModel = m;
+                let ring = &model.rings[r];
+                implicit_step(
+                    &ring.face,
+                    Some(&ring.surface),
+                    &mut workspace,
+                    h,
+                    guess,
+                    dt,
+                    &conditions,
+                    |film: f64| model.load(r, film, temperature, p.behind, bore),
+                    &ring.limits,
+                    &model.solver,
+                )
+                .map_err(|e| BlockError::new(format!("ring `{}`: {e}", ring.name)))?
+            };
+            m.workspaces[r] = workspace;
+            let ring = &m.rings[r];
+            let (upper, lower) = (ring.limits.upper, ring.limits.lower);
+            let name = ring.name.clone();
+            x[r] = step.h;
+            x[n + r] = step.hdot;
+            if step.clamped && step.h >= upper && !m.warned[r][0] {
+                m.warned[r][0] = true;
+                warnings.push(BlockWarning {
+                    message: format!(
+                        "ring `{name}` lifted off to the film limit {} m: its tension and back pressure no longer \
+                         hold it against the gas on its face (ring collapse)",
+                        show(upper)
+                    ),
+                });
+            }
+            if step.clamped && step.h <= lower && !m.warned[r][1] {
+                m.warned[r][1] = true;
+                warnings.push(BlockWarning {
+                    message: format!(
+                        "ring `{name}` reached the least film {} m: the asperities cannot carry its load at a \
+                         positive separation",
+                        show(lower)
+                    ),
+                });
+            }
+            // The trailing edge leaves its film on the cells it swept over the step.
+            if let Some(liner) = &mut m.liner {
+                let ring = &m.rings[r];
+                let trailing = |zz: f64| {
+                    if moving_down {
+                        zz + ring.position
+                    } else {
+                        zz + ring.position + ring.face.axial_width
+                    }
+                };
+                if (next[3] - now[3]).abs() > 0.0 {
+                    liner.set(trailing(now[3]), trailing(z), step.solution.film_left);
+                }
+            }
+        }
+        if let Some(liner) = &mut m.liner {
+            let last = &m.rings[n - 1];
+            liner.fill_below(z + last.position + last.face.axial_width, m.supply_film);
+        }
+        Ok(())
+}
+
+impl RingModel for MixedModel {
+    fn declare_states(&mut self, interface: Interface) -> Interface {
+        let ring_count = self.rings.len();
+        let mut interface = interface;
+        for r in 1..=ring_count {
+            interface = interface.state(&format!("min_film[{r}]"), Quantity::Length);
+        }
+        for r in 1..=ring_count {
+            interface = interface.auxiliary_state(&format!("min_film_rate[{r}]"), Quantity::Velocity);
+        }
+        if let MixedGas::Orifice(gas) = &self.gas {
+            for j in 1..=gas.land_volumes.len() {
+                interface = interface.state(&format!("land_pressure[{j}]"), Quantity::Pressure);
+            }
+        }
+        if self.rings.iter().any(|r| r.twist.is_some()) {
+            self.twist_states = Some(interface.states.len());
+            for r in 1..=ring_count {
+                interface = interface.state(&format!("twist[{r}]"), Quantity::Angle);
+            }
+            for r in 1..=ring_count {
+                interface = interface.auxiliary_state(&format!("twist_rate[{r}]"), Quantity::AngularVelocity);
+            }
+        }
+        interface
+    }
+
+    fn cost(&self) -> Cost {
+        let lands = self.rings.iter().map(|r| r.face.lands.len()).sum::<usize>() as f64;
+        let per_land = if self.liner.is_some() { MIXED_STARVED_MICROS_PER_LAND } else { MIXED_MICROS_PER_LAND };
+        Cost::Micros(per_land * lands)
+    }
+
+    fn initial_states(&self, pack: &Pack, x: &mut [f64]) {
+        let n = self.rings.len();
+        for r in 0..n {
+            x[r] = self.initial_films[r];
+            x[n + r] = 0.0;
+        }
+        let land_end = self.twist_states.unwrap_or(x.len());
+        for p in &mut x[2 * n..land_end] {
+            *p = pack.crankcase_pressure;
+        }
+        if let Some(k) = self.twist_states {
+            for (r, ring) in self.rings.iter().enumerate() {
+                x[k + r] = ring.twist.map_or(0.0, |t| t.static_twist);
+                x[k + n + r] = 0.0;
+            }
+        }
+    }
+
+    fn compute(
+        &mut self,
+        pack: &Pack,
+        ctx: &StepContext,
+        x: &[f64],
+        inputs: Inputs<'_>,
+        outputs: &mut Outputs<'_>,
+    ) -> Result<f64, BlockError> {
+        self.compute_mixed(pack, ctx, x, inputs, outputs)
+    }
+
+    fn end_step(
+        &mut self,
+        pack: &Pack,
+        ctx: &StepContext,
+        x: &mut [f64],
+        inputs: Inputs<'_>,
+        warnings: &mut Vec<BlockWarning>,
+    ) -> Result<(), BlockError> {
+        self.end_step_mixed(pack, ctx, x, inputs, warnings)
+    }
+}
