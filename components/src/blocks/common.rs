@@ -172,6 +172,8 @@ pub(crate) fn oil_viscosity(oil: &Oil, temperature: f64) -> Result<f64, BlockErr
     if viscosity > 0.0 && viscosity.is_finite() {
         Ok(viscosity)
     } else {
-        Err(BlockError::new(format!("oil viscosity {viscosity} Pa.s at {temperature} K: outside the oil's Vogel range")))
+        Err(BlockError::new(format!(
+            "oil viscosity {viscosity} Pa.s at {temperature} K: outside the oil's Vogel range"
+        )))
     }
 }

@@ -27,11 +27,24 @@ impl SkirtModel for DutyParameter {
     ) -> Result<f64, BlockError> {
         let velocity = inputs.get(io.in_velocity);
         let side_thrust = inputs.get(io.in_side_thrust);
-        let hydrodynamic =
-            skirt_hydrodynamic_friction(self.coefficient, self.exponent, viscosity, velocity, side_thrust, self.skirt_length);
+        let hydrodynamic = skirt_hydrodynamic_friction(
+            self.coefficient,
+            self.exponent,
+            viscosity,
+            velocity,
+            side_thrust,
+            self.skirt_length,
+        );
         let full_clearance = petroff_shear_force(viscosity, velocity, self.wetted_area, self.clearance);
-        for o in [io.out_hydrodynamic, io.out_asperity, io.out_min_film, io.out_top, io.out_bottom, io.out_tilt, io.out_contact]
-        {
+        for o in [
+            io.out_hydrodynamic,
+            io.out_asperity,
+            io.out_min_film,
+            io.out_top,
+            io.out_bottom,
+            io.out_tilt,
+            io.out_contact,
+        ] {
             outputs.set(o, f64::NAN);
         }
         outputs.set(io.out_regime, 0.0);

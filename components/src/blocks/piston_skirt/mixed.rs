@@ -34,7 +34,13 @@ const MIXED_MICROS_PER_NODE: f64 = 0.36;
 
 impl PistonSkirtSpec {
     /// The skirt of fidelity `mixed`: its geometry, the piston's body, the surfaces, the grid.
-    pub(super) fn build_mixed(&self, bore: f64, skirt_length: f64, clearance: f64, arc: f64) -> Result<Skirt, BuildError> {
+    pub(super) fn build_mixed(
+        &self,
+        bore: f64,
+        skirt_length: f64,
+        clearance: f64,
+        arc: f64,
+    ) -> Result<Skirt, BuildError> {
         let Some(top) = self.skirt_top_above_pin else {
             return Err(BuildError::param(
                 "skirt_top_above_pin",
@@ -126,7 +132,6 @@ impl PistonSkirtSpec {
         };
         Ok(Skirt::new(geometry, body, surfaces, axial, circumferential))
     }
-}
 }
 
 /// The mixed skirt's model and step memory.

@@ -28,8 +28,8 @@
 //!   `oil_temperature` input). The lateral (squeeze) dissipation is not in `friction_power`,
 //!   which stays `-friction_force * piston_velocity` so that the crank's power balance holds.
 //!
-//! The layout: [`spec`] the YAML type, [`build`] spec to runtime (the shared validation, the ports
-//! and states), one runtime type per fidelity ([`duty_parameter`], [`mixed`]) behind the private
+//! The layout: `spec` the YAML type, `build` spec to runtime (the shared validation, the ports
+//! and states), one runtime type per fidelity (`duty_parameter`, `mixed`) behind the private
 //! `SkirtModel` trait, and the block itself here.
 //!
 //! Diagnostics: `hydrodynamic_friction`, `asperity_friction` (forces on the piston, +y),

@@ -1,6 +1,6 @@
 //! The YAML side of the piston skirt: the spec type (serde + schemars; its name and serde
 //! attributes make the JSON schema and must not change) and its defaults. Validation is in
-//! [`super::build`] and the fidelities' builders.
+//! `super::build` and the fidelities' builders.
 
 use std::f64::consts::PI;
 

@@ -78,10 +78,7 @@ fn rejects_bad_specs() {
     for (yaml, param) in [
         ("type: piston_skirt\nbore: 100 mm\nskirt_length: 40 mm\nclearance: 0.6 mm\n", "clearance"),
         ("type: piston_skirt\nbore: 100 mm\nskirt_length: 0 mm\nclearance: 30 um\n", "skirt_length"),
-        (
-            "type: piston_skirt\nbore: 100 mm\nskirt_length: 40 mm\nclearance: 30 um\nskirt_arc: 200 deg\n",
-            "skirt_arc",
-        ),
+        ("type: piston_skirt\nbore: 100 mm\nskirt_length: 40 mm\nclearance: 30 um\nskirt_arc: 200 deg\n", "skirt_arc"),
         (
             "type: piston_skirt\nbore: 100 mm\nskirt_length: 40 mm\nclearance: 30 um\nskirt_exponent: 2\n",
             "skirt_exponent",
@@ -160,8 +157,7 @@ fn simulate(yaml: &str, rpm: f64, cycles: usize, step_deg: f64, pressure_scale: 
             let motion = crank.motion(th, omega, 0.0);
             let gas = (motored_pressure(&crank, th, pressure_scale) - 1e5) * area;
             let loads = mechanism_loads(&motion, 5.166, rod, -gas);
-            let inputs =
-                [motion.piston_velocity, loads.side_thrust, f64::NAN, gas, motion.piston_acceleration, 0.0];
+            let inputs = [motion.piston_velocity, loads.side_thrust, f64::NAN, gas, motion.piston_acceleration, 0.0];
             let values = stepper.step(&inputs, &inputs).to_vec();
             assert!(stepper.x.iter().all(|v| v.is_finite()), "state {:?} at {th}", stepper.x);
             if cycle + 1 == cycles {

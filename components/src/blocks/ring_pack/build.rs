@@ -141,7 +141,6 @@ impl RingPackSpec {
             critical_duty: require_positive("critical_duty_parameter", self.critical_duty_parameter.si())?,
         })
     }
-
 }
 
 #[typetag::serde(name = "ring_pack")]

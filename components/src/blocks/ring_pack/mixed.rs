@@ -1,8 +1,8 @@
 //! Fidelity `mixed`: mixed lubrication per ring (001 ch 5.2, 002 eqs 3-10) from
 //! [`crate::physics::ring_film`]: each ring's minimum film and its rate are states, advanced
 //! implicitly in `end_step` by backward Euler on the radial force balance (and, for a twisting
-//! ring, its section's twist on the moment balance), with the gas of [`gas`], the liner
-//! temperature and the liner's oil film of [`crate::physics::liner`]. Built in [`build`].
+//! ring, its section's twist on the moment balance), with the gas of `gas`, the liner
+//! temperature and the liner's oil film of [`crate::physics::liner`]. Built in `build`.
 
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -358,6 +358,7 @@ impl MixedModel {
             liner.fill_below(z + last.position + last.face.axial_width, m.supply_film);
         }
         Ok(())
+    }
 }
 
 impl RingModel for MixedModel {

@@ -33,9 +33,9 @@
 //!   or orifice flow through the ring gaps into the land volumes ([`crate::physics::ring_gas`],
 //!   land pressures as states, advanced implicitly in `end_step` too).
 //!
-//! The layout: [`spec`] the YAML types, [`build`] spec to runtime (shared ring validation, the
-//! ports and states), one runtime type per fidelity ([`duty_parameter`], [`empirical`],
-//! [`mixed`]) behind the private `RingModel` trait, and the block itself here.
+//! The layout: `spec` the YAML types, `build` spec to runtime (shared ring validation, the
+//! ports and states), one runtime type per fidelity (`duty_parameter`, `empirical`,
+//! `mixed`) behind the private `RingModel` trait, and the block itself here.
 //!
 //! The force on the piston opposes the piston velocity. The boundary friction does not vanish
 //! with the sliding speed, so the direction uses a regularised sign `v / sqrt(v^2 + v_r^2)`:

@@ -1,6 +1,6 @@
 //! The YAML side of the ring pack: the spec types (serde + schemars; their names and serde
 //! attributes make the JSON schema and must not change), their defaults and the defaults'
-//! sources. Validation is in [`super::build`] and the fidelities' builders.
+//! sources. Validation is in `super::build` and the fidelities' builders.
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};

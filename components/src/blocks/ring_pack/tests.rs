@@ -59,9 +59,8 @@ fn example_matches_the_physics_ring_by_ring() {
 fn top_ring_hand_value() {
     // One ring, p_e = 0.15 MPa, h = 3 mm, bore 100 mm, no gas. At 90 degC this oil has
     // eta = rho nu_0 0.9; D = eta V / 450 N/m.
-    let mut b = stepper(
-        "type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 3 mm, elastic_pressure: 0.15 MPa}]\n",
-    );
+    let mut b =
+        stepper("type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 3 mm, elastic_pressure: 0.15 MPa}]\n");
     let nu0 = 0.1223e-6 * (933.46f64 / (103.89 + 90.0)).exp();
     let eta = 870.0 * (1.0 - 6.4e-4 * 75.0) * nu0 * 0.9;
     let d = eta * 10.0 / 450.0;
@@ -118,8 +117,7 @@ fn gas_fractions_and_crankcase_pressure() {
     // The gas acts on the inner diameter: a thick ring is loaded less.
     let thick = "type: ring_pack\nbore: 100 mm\n\
                  rings: [{name: top, axial_width: 2 mm, elastic_pressure: 0.2 MPa, radial_thickness: 5 mm}]\n";
-    let thin =
-        "type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 2 mm, elastic_pressure: 0.2 MPa}]\n";
+    let thin = "type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 2 mm, elastic_pressure: 0.2 MPa}]\n";
     let f_thick = step(&mut stepper(thick), 5.0, 80e5, f64::NAN)[0];
     let f_thin = step(&mut stepper(thin), 5.0, 80e5, f64::NAN)[0];
     assert!(f_thick.abs() < f_thin.abs());
@@ -129,9 +127,8 @@ fn gas_fractions_and_crankcase_pressure() {
 fn oil_temperature_input_overrides_operating_point() {
     // A lightly loaded ring at speed is hydrodynamic: hotter, thinner oil, less friction (in
     // the mixed regime it would be the other way round).
-    let mut b = stepper(
-        "type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 2 mm, elastic_pressure: 0.1 MPa}]\n",
-    );
+    let mut b =
+        stepper("type: ring_pack\nbore: 100 mm\nrings: [{name: top, axial_width: 2 mm, elastic_pressure: 0.1 MPa}]\n");
     let hot = step(&mut b, 10.0, 1e5, 393.15)[0];
     let default = step(&mut b, 10.0, 1e5, f64::NAN)[0];
     let same = step(&mut b, 10.0, 1e5, 363.15)[0];
@@ -210,8 +207,9 @@ fn rejects_bad_rings() {
         let text = format!("{} {}", e.message, e.valid.clone().unwrap_or_default());
         assert!(text.contains(needle), "{body}: {text}");
     }
-    assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>(&format!("{}rings: [{{name: top, width: 2 mm}}]\n", head))
-        .is_err());
+    assert!(
+        serde_yaml::from_str::<Box<dyn BlockSpec>>(&format!("{}rings: [{{name: top, width: 2 mm}}]\n", head)).is_err()
+    );
 }
 
 #[test]

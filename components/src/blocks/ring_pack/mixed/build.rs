@@ -11,15 +11,13 @@ use crate::physics::flow_factors::shear_flow_weight;
 use crate::physics::liner::{LinerFilm, LinerTemperature};
 use crate::physics::oil::Oil;
 use crate::physics::ring_film::{
-    ring_tension_stiffness, section_twist_inertia, FaceProfile, FaceWorkspace, FilmLimits, FilmSurface, Land,
-    RingFace, RingTwist, SolverLimits,
+    ring_tension_stiffness, section_twist_inertia, FaceProfile, FaceWorkspace, FilmLimits, FilmSurface, Land, RingFace,
+    RingTwist, SolverLimits,
 };
 use crate::physics::ring_load::ThermalExpansion;
 
 use super::super::build::BuiltRing;
-use super::super::spec::{
-    LinerTemperatureSpec, OilSupply, Ring, RingPackSpec, DEFAULT_CROWN_HEIGHT,
-};
+use super::super::spec::{LinerTemperatureSpec, OilSupply, Ring, RingPackSpec, DEFAULT_CROWN_HEIGHT};
 use super::super::ProfileSpec;
 use super::{MixedModel, MixedRing};
 
@@ -50,7 +48,8 @@ impl RingPackSpec {
         let mut mixed_rings = Vec::with_capacity(rings.len());
         let mut previous_bottom = 0.0;
         for (i, (ring, built)) in self.rings.iter().zip(rings).enumerate() {
-            let mixed = self.build_mixed_ring(i, ring, built, bore, liner_dims, &film, needs_positions, previous_bottom)?;
+            let mixed =
+                self.build_mixed_ring(i, ring, built, bore, liner_dims, &film, needs_positions, previous_bottom)?;
             previous_bottom = mixed.position + built.axial_width;
             mixed_rings.push(mixed);
         }

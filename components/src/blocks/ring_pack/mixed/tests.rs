@@ -89,11 +89,9 @@ fn from_dead_centre(a: f64) -> f64 {
 #[test]
 fn twisting_rings_run_and_bad_twist_is_a_parameter_error() {
     let twist = "twist: {stiffness: 70}";
-    let yaml =
-        md13_pack("").replace("tangential_force: 40 N,", &format!("tangential_force: 40 N, {twist},")).replace(
-            "tangential_force: 30 N,",
-            "tangential_force: 30 N, twist: {stiffness: 70, static_twist: -0.3 deg},",
-        );
+    let yaml = md13_pack("")
+        .replace("tangential_force: 40 N,", &format!("tangential_force: 40 N, {twist},"))
+        .replace("tangential_force: 30 N,", "tangential_force: 30 N, twist: {stiffness: 70, static_twist: -0.3 deg},");
     let b = pack(&yaml).build();
     assert_eq!(b.interface().states.len(), 12);
     let rigid = simulate(&md13_pack(""), 1500.0, 2, 2.0, 1.0);
@@ -103,25 +101,23 @@ fn twisting_rings_run_and_bad_twist_is_a_parameter_error() {
     assert!(twist_top.iter().any(|v| v.abs() > 1e-6), "the top ring twists");
     assert!(t.series("ring_twist[3]").iter().all(|&v| v == 0.0));
     let (p_rigid, p_twist) = (rigid.ring_power(1), t.ring_power(1));
-    assert!(
-        p_twist.is_finite() && p_twist > 0.0 && (p_twist / p_rigid - 1.0).abs() < 0.5,
-        "{p_twist} vs {p_rigid}"
-    );
+    assert!(p_twist.is_finite() && p_twist > 0.0 && (p_twist / p_rigid - 1.0).abs() < 0.5, "{p_twist} vs {p_rigid}");
     for (bad, param) in [
         ("twist: {stiffness: -1}", "rings.0.twist.stiffness"),
         ("twist: {stiffness: 0}", "rings.0.twist.stiffness"),
         ("twist: {stiffness: 70, damping: -1}", "rings.0.twist.damping"),
         ("twist: {stiffness: 70, static_twist: 5 deg}", "rings.0.twist.static_twist"),
     ] {
-        let e = pack(
-            &md13_pack("").replace("tangential_force: 40 N,", &format!("tangential_force: 40 N, {bad},")),
-        ).error();
+        let e =
+            pack(&md13_pack("").replace("tangential_force: 40 N,", &format!("tangential_force: 40 N, {bad},"))).error();
         assert_eq!(e.param.as_deref(), Some(param), "{bad}: {e}");
     }
-    let e = pack(&md13_pack("").replace(
-        "radial_thickness: 4.70 mm, tangential_force: 40 N,",
-        &format!("tangential_force: 40 N, {twist},"),
-    )).error();
+    let e =
+        pack(&md13_pack("").replace(
+            "radial_thickness: 4.70 mm, tangential_force: 40 N,",
+            &format!("tangential_force: 40 N, {twist},"),
+        ))
+        .error();
     assert_eq!(e.param.as_deref(), Some("rings.0.radial_thickness"));
 }
 
@@ -356,8 +352,7 @@ fn twin_land_and_profiles_build_and_errors_name_the_parameter() {
 #[test]
 fn free_gap_gives_the_same_ring_as_its_tangential_force() {
     // F_t = E h a^3 (m - s) / (14.137 (d - a)^3) = 61.8 N for the top ring of the MD13.
-    let f =
-        crate::physics::ring_film::tangential_force_from_free_gap(200e9, 3.38e-3, 4.7e-3, 0.13101, 25.4e-3, 0.4e-3);
+    let f = crate::physics::ring_film::tangential_force_from_free_gap(200e9, 3.38e-3, 4.7e-3, 0.13101, 25.4e-3, 0.4e-3);
     let by_gap = md13_pack("").replace("tangential_force: 40 N", "free_gap: 25.4 mm, end_gap: 0.4 mm");
     let by_force = md13_pack("").replace("tangential_force: 40 N", &format!("tangential_force: {f} N"));
     let a = step(&mut stepper(&by_gap.replace("fidelity: mixed\n", "")), 3.0, 20e5, f64::NAN);
