@@ -56,7 +56,7 @@ mod tests {
     fn thermal_growth_is_relative_to_the_reference() {
         let t = ThermalExpansion::new(1.15e-5, 1.05e-5, 0.1, 300.0);
         assert_eq!(t.growth(300.0), 0.0);
-        assert!((t.growth(400.0) - 1e-7 * 0.05 * 100.0).abs() < 1e-15);
+        assert!((t.growth(400.0) - 1e-6 * 0.05 * 100.0).abs() < 1e-15);
     }
 
     #[test]
