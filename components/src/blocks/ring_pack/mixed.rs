@@ -7,21 +7,23 @@
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use crate::block::{show, BlockError, BlockWarning, Cost, Inputs, Interface, Outputs, Quantity, StepContext};
+use crate::block::{BlockError, BlockWarning, Cost, Inputs, Interface, Outputs, Quantity, StepContext};
 use crate::blocks::common::oil_viscosity;
 use crate::physics::liner::{film_regime, LinerFilm, LinerTemperature};
 use crate::physics::oil::Oil;
 use crate::physics::piston_friction::regularised_sign;
 use crate::physics::ring_film::{
-    implicit_step, FaceConditions, FaceWorkspace, FilmLimits, FilmSurface, RingFace, RingTwist, SolverLimits,
+    FaceConditions, FaceWorkspace, FilmLimits, FilmSurface, RingFace, RingTwist, SolverLimits,
 };
 use crate::physics::ring_load::{radial_load_per_length, ThermalExpansion};
 
 use self::gas::MixedGas;
+use self::step::RingLoad;
 use super::{Pack, RingModel};
 
 mod build;
 mod gas;
+mod step;
 #[cfg(test)]
 mod tests;
 
@@ -215,21 +217,7 @@ impl MixedModel {
         ];
         let (bore, crankcase) = (pack.bore, pack.crankcase_pressure);
         let m = self;
-        // The inputs at the end of the step, extrapolated linearly from this step and the last.
-        let next = match m.previous {
-            Some(before) => {
-                let mut e = [0.0; 4];
-                for k in 0..4 {
-                    e[k] = 2.0 * now[k] - before[k];
-                }
-                e[1] = e[1].max(0.0);
-                e[2] = e[2].max(1.0);
-                e[3] = e[3].max(0.0);
-                e
-            }
-            None => now,
-        };
-        m.previous = Some(now);
+        let next = m.extrapolate(now);
         let dt = ctx.step_time;
         let [velocity, p_cylinder, uniform, z] = next;
         let land_end = m.twist_states.unwrap_or(x.len());
@@ -241,9 +229,7 @@ impl MixedModel {
         m.pressures(p_cylinder, &x[2 * n..land_end], crankcase, &mut pressures);
         let direction = regularised_sign(velocity, pack.regularisation_velocity);
         let order: Vec<usize> = if velocity >= 0.0 { (0..n).collect() } else { (0..n).rev().collect() };
-        let moving_down = next[3] >= now[3];
         for r in order {
-            let (h, hdot) = (x[r], x[n + r]);
             let (centre, leading, _) = m.liner_positions(r, z, velocity);
             let temperature = m.liner_temperature.at(centre, uniform);
             let viscosity = oil_viscosity(&m.oil, temperature)?;
@@ -256,108 +242,38 @@ impl MixedModel {
                 p_between: p.behind,
                 supply: m.supply(r, leading, velocity),
             };
-            let guess = (h + hdot * dt).clamp(0.5 * h, 2.0 * h);
-            let mut workspace = std::mem::take(&mut m.workspaces[r]);
-            let twisting = match (m.twist_states, m.rings[r].twist) {
-                (Some(k), Some(twist)) => Some((k, twist)),
-                _ => None,
-            };
-            let step = if let Some((k, twist)) = twisting {
-                // The twist by backward Euler, each trial twist with its own implicit film step.
-                let mut face = std::mem::take(&mut m.rings[r].face);
-                let model: &MixedModel = m;
-                let ring = &model.rings[r];
-                let result = twist.step(x[k + r], x[k + n + r], dt, |theta| {
-                    face.set_twist(theta);
-                    let step = implicit_step(
-                        &face,
-                        Some(&ring.surface),
-                        &mut workspace,
-                        h,
-                        guess,
-                        dt,
-                        &conditions,
-                        |film: f64| model.load(r, film, temperature, p.behind, bore),
-                        &ring.limits,
-                        &model.solver,
-                    )?;
-                    let s = &step.solution;
-                    let friction = s.shear + direction * model.boundary_friction * s.contact_load;
-                    Ok((twist.applied_moment(s, friction, p.above, p.below), step))
-                });
-                let name = ring.name.clone();
-                let result = result.map_err(|e| BlockError::new(format!("ring `{name}`: {e}")));
-                if let Ok(t) = &result {
-                    face.set_twist(t.theta);
-                }
-                m.rings[r].face = face;
-                let t = result?;
-                x[k + r] = t.theta;
-                x[k + n + r] = t.rate;
-                t.payload
-            } else {
-                let model: &MixedModel = m;
-                let ring = &model.rings[r];
-                implicit_step(
-                    &ring.face,
-                    Some(&ring.surface),
-                    &mut workspace,
-                    h,
-                    guess,
-                    dt,
-                    &conditions,
-                    |film: f64| model.load(r, film, temperature, p.behind, bore),
-                    &ring.limits,
-                    &model.solver,
-                )
-                .map_err(|e| BlockError::new(format!("ring `{}`: {e}", ring.name)))?
-            };
-            m.workspaces[r] = workspace;
-            let ring = &m.rings[r];
-            let (upper, lower) = (ring.limits.upper, ring.limits.lower);
-            let name = ring.name.clone();
+            let load = RingLoad { temperature, pressures: p, direction, bore };
+            let step = m.film_step(r, x, dt, &conditions, &load)?;
             x[r] = step.h;
             x[n + r] = step.hdot;
-            if step.clamped && step.h >= upper && !m.warned[r][0] {
-                m.warned[r][0] = true;
-                warnings.push(BlockWarning {
-                    message: format!(
-                        "ring `{name}` lifted off to the film limit {} m: its tension and back pressure no longer \
-                         hold it against the gas on its face (ring collapse)",
-                        show(upper)
-                    ),
-                });
-            }
-            if step.clamped && step.h <= lower && !m.warned[r][1] {
-                m.warned[r][1] = true;
-                warnings.push(BlockWarning {
-                    message: format!(
-                        "ring `{name}` reached the least film {} m: the asperities cannot carry its load at a \
-                         positive separation",
-                        show(lower)
-                    ),
-                });
-            }
-            // The trailing edge leaves its film on the cells it swept over the step.
-            if let Some(liner) = &mut m.liner {
-                let ring = &m.rings[r];
-                let trailing = |zz: f64| {
-                    if moving_down {
-                        zz + ring.position
-                    } else {
-                        zz + ring.position + ring.face.axial_width
-                    }
-                };
-                if (next[3] - now[3]).abs() > 0.0 {
-                    liner.set(trailing(now[3]), trailing(z), step.solution.film_left);
-                }
-            }
+            m.warn_at_film_limits(r, &step, warnings);
+            m.leave_film(r, now[3], z, step.solution.film_left);
         }
         if let Some(liner) = &mut m.liner {
             let last = &m.rings[n - 1];
             liner.fill_below(z + last.position + last.face.axial_width, m.supply_film);
         }
         Ok(())
+    }
+
+    /// The inputs at the end of the step, which `end_step` does not see: extrapolated linearly
+    /// from this step's `now` and the last step's, kept for the next.
+    fn extrapolate(&mut self, now: [f64; 4]) -> [f64; 4] {
+        let next = match self.previous {
+            Some(before) => {
+                let mut e = [0.0; 4];
+                for k in 0..4 {
+                    e[k] = 2.0 * now[k] - before[k];
+                }
+                e[1] = e[1].max(0.0);
+                e[2] = e[2].max(1.0);
+                e[3] = e[3].max(0.0);
+                e
+            }
+            None => now,
+        };
+        self.previous = Some(now);
+        next
     }
 }
 
