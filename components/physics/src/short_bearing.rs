@@ -48,6 +48,13 @@
 //! power of that position. The dissipated power is `S_c (omega_j - omega_h) + W . V` with
 //! `V = (omega_l - omega_bar) z x e` the journal-centre velocity relative to the frame turning
 //! at the mean speed `omega_bar = (omega_j + omega_h)/2`; it is never negative.
+//!
+//! # Squeeze-film peak pressure
+//!
+//! A dynamically loaded short bearing whose journal centre moves (the mobility method,
+//! `physics::mobility`) has at mid-width `p = 1.5 eta L^2 max(0, -V . m(theta)) / h(theta)^3`,
+//! with `V = de/dt - omega_bar z x e` the squeeze velocity: [`SqueezePressure`] is that pressure
+//! as a function of the angle, [`PeakSamples::squeeze_peak_pressure`] its peak.
 
 use std::f64::consts::PI;
 
@@ -434,6 +441,180 @@ pub fn quasi_steady(
     })
 }
 
+/// Number of angles the short-bearing squeeze-film peak pressure is sampled at
+/// ([`PeakSamples`]).
+pub const PEAK_SAMPLES: usize = 120;
+
+/// The angles the peak pressure of a short-bearing film under a squeeze velocity is sampled at:
+/// `(cos, sin)` of `PEAK_SAMPLES` angles from the line of centres, 3 deg apart; the peak is
+/// refined by a parabola through the largest sample and its neighbours.
+#[derive(Clone, Debug)]
+pub struct PeakSamples {
+    samples: [(f64, f64); PEAK_SAMPLES],
+}
+
+impl Default for PeakSamples {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PeakSamples {
+    /// The samples, from the line of centres (`theta = 0`) counterclockwise.
+    pub fn new() -> PeakSamples {
+        PeakSamples {
+            samples: std::array::from_fn(|k| {
+                let (s, c) = (k as f64 * 2.0 * PI / PEAK_SAMPLES as f64).sin_cos();
+                (c, s)
+            }),
+        }
+    }
+
+    /// Peak pressure of the short-bearing film (module doc of `physics::mobility`): at mid-width
+    /// `p = 1.5 eta L^2 max(0, -V . m(theta)) / h(theta)^3`, with `V` the squeeze velocity
+    /// `de/dt - omega_bar z x e` and `m` the unit vector at `theta` from the line of centres;
+    /// the largest of 120 samples, refined by the parabola through it and its neighbours.
+    /// `eps` is the eccentricity-ratio vector, `velocity` the journal-centre velocity (m/s),
+    /// `omega_bar` the mean surface speed `(omega_j + omega_h) / 2` (rad/s).
+    ///
+    /// The samples are visited outwards from the minimum film (`theta = pi`, where `h` is
+    /// smallest), and the search stops once `1.5 eta L^2 |V| / h^3`, a bound on every sample
+    /// further out (`h` grows away from the minimum film and `-V . m <= |V|`), falls below the
+    /// largest sample so far: the same sample is found as by visiting all 120 (ties go to the
+    /// lower index, as in index order), usually after a few tens.
+    pub fn squeeze_peak_pressure(
+        &self,
+        geometry: &BearingGeometry,
+        viscosity: f64,
+        eps: [f64; 2],
+        velocity: [f64; 2],
+        omega_bar: f64,
+    ) -> f64 {
+        let film = SqueezePressure::new(geometry, viscosity, eps, velocity, omega_bar);
+        let n = self.samples.len();
+        let (mut k, mut pk) = (0, 0.0);
+        let visit = |i: usize, k: &mut usize, pk: &mut f64| {
+            let value = film.at(self.samples[i]);
+            if value > *pk || (value == *pk && value > 0.0 && i < *k) {
+                (*k, *pk) = (i, value);
+            }
+        };
+        let middle = n / 2;
+        for offset in 0..=middle {
+            let (below, above) = (middle - offset, (middle + offset) % n);
+            // The thinner film of the pair (their cosines agree up to rounding).
+            let cos = self.samples[below].0.min(self.samples[above].0);
+            if film.bound(cos) < pk {
+                break;
+            }
+            visit(below, &mut k, &mut pk);
+            if above != below {
+                visit(above, &mut k, &mut pk);
+            }
+        }
+        self.refined_peak(&film, k, pk)
+    }
+
+    /// The parabola's vertex through sample `k` (value `pk`, the largest) and its neighbours.
+    fn refined_peak(&self, film: &SqueezePressure, k: usize, pk: f64) -> f64 {
+        if pk <= 0.0 {
+            return 0.0;
+        }
+        let n = self.samples.len();
+        let (pm, pp) = (film.at(self.samples[(k + n - 1) % n]), film.at(self.samples[(k + 1) % n]));
+        let curvature = pm - 2.0 * pk + pp;
+        if curvature < 0.0 {
+            // Vertex of the parabola through the three samples.
+            pk - (pp - pm) * (pp - pm) / (8.0 * curvature)
+        } else {
+            pk
+        }
+    }
+
+    /// [`PeakSamples::squeeze_peak_pressure`] by visiting every sample in index order (the
+    /// reference the pruned search is tested against).
+    #[cfg(test)]
+    fn squeeze_peak_pressure_all_samples(
+        &self,
+        geometry: &BearingGeometry,
+        viscosity: f64,
+        eps: [f64; 2],
+        velocity: [f64; 2],
+        omega_bar: f64,
+    ) -> f64 {
+        let film = SqueezePressure::new(geometry, viscosity, eps, velocity, omega_bar);
+        let (mut k, mut pk) = (0, 0.0);
+        for (i, &cs) in self.samples.iter().enumerate() {
+            let v = film.at(cs);
+            if v > pk {
+                (k, pk) = (i, v);
+            }
+        }
+        self.refined_peak(&film, k, pk)
+    }
+}
+
+/// The short-bearing squeeze-film pressure at the mid-plane of
+/// [`PeakSamples::squeeze_peak_pressure`] as a function of the angle from the line of centres:
+/// `1.5 eta L^2 max(0, -V . m) / h^3`.
+#[derive(Clone, Copy, Debug)]
+pub struct SqueezePressure {
+    /// `V` along and across the line of centres, m/s.
+    along: f64,
+    across: f64,
+    magnitude: f64,
+    clearance: f64,
+    coefficient: f64,
+    /// `1.5 eta L^2 |V|` (padded by 1e-9 against rounding).
+    speed_bound: f64,
+}
+
+impl SqueezePressure {
+    /// The film at eccentricity-ratio vector `eps` whose journal centre moves at `velocity`
+    /// (m/s), with mean surface speed `omega_bar` (rad/s).
+    pub fn new(
+        g: &BearingGeometry,
+        viscosity: f64,
+        eps: [f64; 2],
+        velocity: [f64; 2],
+        omega_bar: f64,
+    ) -> SqueezePressure {
+        let c = g.clearance;
+        let v = [velocity[0] + omega_bar * eps[1] * c, velocity[1] - omega_bar * eps[0] * c];
+        let magnitude = (eps[0] * eps[0] + eps[1] * eps[1]).sqrt();
+        let e_hat = if magnitude > 0.0 { [eps[0] / magnitude, eps[1] / magnitude] } else { [1.0, 0.0] };
+        let t_hat = [-e_hat[1], e_hat[0]];
+        let (along, across) = (v[0] * e_hat[0] + v[1] * e_hat[1], v[0] * t_hat[0] + v[1] * t_hat[1]);
+        let coefficient = 1.5 * viscosity * g.length * g.length;
+        SqueezePressure {
+            along,
+            across,
+            magnitude,
+            clearance: c,
+            coefficient,
+            speed_bound: coefficient * (along * along + across * across).sqrt() * (1.0 + 1e-9),
+        }
+    }
+
+    /// The pressure at the angle whose (cos, sin) from the line of centres is given, Pa.
+    pub fn at(&self, (cos, sin): (f64, f64)) -> f64 {
+        let g_theta = self.along * cos + self.across * sin;
+        if g_theta < 0.0 {
+            let h = self.clearance * (1.0 + self.magnitude * cos);
+            self.coefficient * (-g_theta) / (h * h * h)
+        } else {
+            0.0
+        }
+    }
+
+    /// An upper bound of the pressure at every angle whose film is at least that at `cos`
+    /// (`-V . m <= |V|`).
+    pub fn bound(&self, cos: f64) -> f64 {
+        let h = self.clearance * (1.0 + self.magnitude * cos) * (1.0 - 1e-12);
+        self.speed_bound / (h * h * h)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -642,5 +823,29 @@ mod tests {
         assert!(steady_load(&g, 0.0, 0.5, 100.0).is_err());
         assert!(couette_torque(&g, 0.01, 1.2, 100.0, 0.0).is_err());
         assert!(quasi_steady(&g, 0.01, [f64::NAN, 0.0], 100.0, 0.0, 0.0).is_err());
+    }
+
+    /// The pruned peak-pressure search finds the same sample, so the same number to the bit,
+    /// as visiting all 120 samples, over eccentricities from 0 to 0.999 and squeeze velocities
+    /// in every direction (and none).
+    #[test]
+    fn pruned_peak_pressure_search_equals_the_full_scan() {
+        let geometry = BearingGeometry::new(0.054, 0.037, 45e-6).unwrap();
+        let samples = PeakSamples::new();
+        let mut positive = 0;
+        for i in 0..4000 {
+            let t = i as f64;
+            let m = [0.0, 1e-6, 0.3, 0.7, 0.9, 0.99, 0.999][i % 7] * (1.0 - 1e-3 * (t * 0.37).sin().abs());
+            let psi = t * 0.731;
+            let eps = [m * psi.cos(), m * psi.sin()];
+            let speed = [0.0, 1e-3, 0.05, 2.0][(i / 7) % 4];
+            let velocity = [speed * (t * 1.93).cos() * 45e-6, speed * (t * 1.93).sin() * 45e-6];
+            let omega_bar = [0.0, 60.0, -125.0][(i / 28) % 3];
+            let fast = samples.squeeze_peak_pressure(&geometry, 0.01, eps, velocity, omega_bar);
+            let all = samples.squeeze_peak_pressure_all_samples(&geometry, 0.01, eps, velocity, omega_bar);
+            assert_eq!(fast.to_bits(), all.to_bits(), "case {i}: eps {eps:?}, v {velocity:?}: {fast} vs {all}");
+            positive += usize::from(all > 0.0);
+        }
+        assert!(positive > 2500, "{positive}");
     }
 }

@@ -293,22 +293,15 @@ impl Block for Camshaft {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::blocks::journal_bearing::tests::{run, step};
-    use crate::physics::oil::Oil;
-    use std::sync::Arc;
+    use crate::test_support::{compute_once, step_context as step, TestBuild};
 
     fn build(yaml: &str, strokes: u32) -> Result<Box<dyn Block>, BuildError> {
-        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(yaml).expect("spec parses");
-        let oils = |_: &str| -> Option<Arc<Oil>> { None };
-        let read = |_: &str| -> Result<String, String> { Err("no data".into()) };
-        let ctx = BuildContext {
-            block_name: "cams",
-            operating_point: crate::blocks::journal_bearing::tests::operating_point(200.0),
-            strokes,
-            oils: &oils,
-            read_data: &read,
-        };
-        spec.build(&ctx)
+        TestBuild::new(yaml).name("cams").speed(200.0).strokes(strokes).try_build()
+    }
+
+    /// Every section once, no states.
+    fn run(block: &mut dyn Block, ctx: &StepContext, inputs: &[f64]) -> Vec<f64> {
+        compute_once(block, ctx, &[], inputs)
     }
 
     #[test]

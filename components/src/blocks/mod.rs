@@ -3,7 +3,6 @@
 //! plus its [`crate::registry::BlockType`] entry `TYPE`.
 
 pub mod accessory;
-pub mod bearing_thermal;
 pub mod bobweight;
 pub mod camshaft;
 pub mod conrod;
@@ -11,8 +10,6 @@ pub mod crankshaft;
 pub mod cylinder;
 pub mod empirical_engine;
 pub mod journal_bearing;
-#[cfg(test)]
-mod journal_bearing_rotating_load;
 pub mod oil;
 pub mod oil_thermal;
 pub mod piston_skirt;
