@@ -101,8 +101,7 @@ impl Model for Hd {
         // Asperity contact carries part of the load; the film the rest.
         let fc = asperity_contact_force(&hd.film.geometry, eps, &hd.film.contact).map_err(err)?;
         let film_load = [load[0] - fc[0], load[1] - fc[1]];
-        let load_h =
-            [film_load[0] * cos_h + film_load[1] * sin_h, -film_load[0] * sin_h + film_load[1] * cos_h];
+        let load_h = [film_load[0] * cos_h + film_load[1] * sin_h, -film_load[0] * sin_h + film_load[1] * cos_h];
         let flooded;
         let mut history = fill_history(&hd.trial_fills, &hd.accepted_fill, ctx.time);
         if history.is_none() && hd.solver.problem().cavitation == Cavitation::MassConserving {

@@ -511,4 +511,3 @@ impl Block for JournalBearing {
         std::mem::take(&mut self.warnings)
     }
 }
-

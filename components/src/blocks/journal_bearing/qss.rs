@@ -18,8 +18,8 @@ impl Model for Qss {
     fn evaluate(&mut self, _ctx: &StepContext, _x: &[f64], at: &Conditions) -> Result<Evaluation, BlockError> {
         let film = &self.film;
         let viscosity = film.oil.viscosity(at.temperature);
-        let q = quasi_steady(&film.geometry, viscosity, at.load, at.journal_speed, at.housing_speed, 0.0)
-            .map_err(err)?;
+        let q =
+            quasi_steady(&film.geometry, viscosity, at.load, at.journal_speed, at.housing_speed, 0.0).map_err(err)?;
         let c = film.geometry.clearance;
         let eps = [q.eccentricity[0] / c, q.eccentricity[1] / c];
         let fc = asperity_contact_force(&film.geometry, eps, &film.contact).map_err(err)?;

@@ -21,7 +21,6 @@ use crate::physics::reynolds::{
 use crate::physics::short_bearing::{BearingGeometry, PeakSamples};
 use crate::units::{Angle, Length, Pressure, Ratio};
 
-
 /// How the bearing is modelled. The geometry and ports are the same for every fidelity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]

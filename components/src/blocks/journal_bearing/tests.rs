@@ -10,7 +10,7 @@ use crate::block::BlockSpec;
 use crate::physics::reynolds::{
     BearingGeometry as HdGeometry, BearingProblem, Cavitation, GridSettings, ReynoldsSolver, Speeds as HdSpeeds,
 };
-use crate::test_support::{compute_once, output_slot, step_context, TestBuild};
+use crate::test_support::{compute_once, input_offsets, output_slot, step_context, TestBuild};
 
 const OIL: &str = "SAE 15W-40";
 
@@ -55,7 +55,6 @@ fn no_relative_rotation_no_loss() {
     assert_eq!(out[2], 0.0);
 }
 
-
 #[test]
 fn rejects_bad_geometry() {
     let e = TestBuild::new("type: journal_bearing\ndiameter: 108 mm\nwidth: 37 mm\nclearance: 0.6 mm\n").error();
@@ -65,7 +64,10 @@ fn rejects_bad_geometry() {
     assert_eq!(e.param.as_deref(), Some("diameter"));
     let e = TestBuild::new("type: journal_bearing\ndiameter: 100 mm\nwidth: 0 mm\nclearance: 40 um\n").error();
     assert_eq!(e.param.as_deref(), Some("width"));
-    let e = TestBuild::new("type: journal_bearing\ndiameter: 100 mm\nwidth: 30 mm\nclearance: 40 um\nfriction_coefficient: -0.1\n").error();
+    let e = TestBuild::new(
+        "type: journal_bearing\ndiameter: 100 mm\nwidth: 30 mm\nclearance: 40 um\nfriction_coefficient: -0.1\n",
+    )
+    .error();
     assert_eq!(e.param.as_deref(), Some("friction_coefficient"));
     assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>(
         "type: journal_bearing\ndiameter: 100 mm\nwidth: 30 mm\nclearance: 40 um\nfidelity: magic\n"
@@ -105,7 +107,7 @@ fn map_settles_at_the_qss_equilibrium_under_a_steady_load() {
     let ctx = step_context(125.0);
     let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
     let q = compute_once(qss.as_mut(), &ctx, &[], &inputs);
-    let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+    let offsets = input_offsets(map.as_ref());
     let mut x = [0.0, 0.0];
     let h = 1e-4;
     for _ in 0..20_000 {
@@ -149,7 +151,7 @@ fn map_hd_table_settles_at_the_hd_equilibrium() {
             let mut map = TestBuild::new(&yaml).oil_grade(OIL).build();
             let ctx = step_context(125.0);
             let inputs = [0.0, -load, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
-            let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+            let offsets = input_offsets(map.as_ref());
             let mut x = [0.0, -0.5];
             for _ in 0..40_000 {
                 let mut dx = [0.0; 2];
@@ -171,13 +173,15 @@ fn map_hd_table_settles_at_the_hd_equilibrium() {
 fn first_step_starts_at_the_quasi_steady_position() {
     let mut qss = TestBuild::new(&format!("type: journal_bearing\nfidelity: qss\n{GEOMETRY}")).oil_grade(OIL).build();
     let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
-    let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+    let offsets = input_offsets(qss.as_ref());
     let q = compute_once(qss.as_mut(), &step_context(125.0), &[], &inputs);
     let layout = TestBuild::new(TYPE.example).build();
     let first = StepContext { step: 0, ..step_context(125.0) };
     for fidelity in ["map", "hd"] {
         let mut b =
-            TestBuild::new(&format!("type: journal_bearing\nfidelity: {fidelity}\nhd_grid: [24, 4]\n{GEOMETRY}")).oil_grade(OIL).build();
+            TestBuild::new(&format!("type: journal_bearing\nfidelity: {fidelity}\nhd_grid: [24, 4]\n{GEOMETRY}"))
+                .oil_grade(OIL)
+                .build();
         let idx = |port| output_slot(layout.as_ref(), port);
         let mut x = [0.0, -0.3];
         let out = compute_once(b.as_mut(), &first, &x, &inputs);
@@ -195,7 +199,7 @@ fn overload_goes_to_contact_without_nan() {
     let mut map = TestBuild::new(&format!("type: journal_bearing\nfidelity: map\n{GEOMETRY}")).oil_grade(OIL).build();
     let ctx = step_context(2.0);
     let inputs = [0.0, -2.0e6, 2.0, 0.0, 0.0, f64::NAN, f64::NAN];
-    let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+    let offsets = input_offsets(map.as_ref());
     let mut x = [0.0, 0.0];
     for _ in 0..5_000 {
         let mut dx = [0.0; 2];
@@ -218,7 +222,7 @@ fn hd_settles_at_the_steady_reynolds_equilibrium() {
     let mut hd = TestBuild::new(&yaml).oil_grade(OIL).build();
     let ctx = step_context(125.0);
     let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
-    let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+    let offsets = input_offsets(hd.as_ref());
     let mut x = [0.0, -0.3];
     let h = 2e-4;
     for _ in 0..400 {
@@ -272,7 +276,7 @@ fn jfo_hd_under_heun_steps_settles_at_the_steady_equilibrium() {
     let yaml = format!("type: journal_bearing\nfidelity: hd\ncavitation: jfo\nhd_grid: [24, 4]\n{GEOMETRY}");
     let mut hd = TestBuild::new(&yaml).oil_grade(OIL).build();
     let inputs = [0.0, -20_000.0, 125.0, 0.0, 0.0, f64::NAN, f64::NAN];
-    let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+    let offsets = input_offsets(hd.as_ref());
     let mut x = [0.0, -0.3];
     let h = 2e-4;
     for n in 0..300 {
@@ -319,7 +323,7 @@ fn run_cycles(block: &mut dyn Block, inputs: &[f64], cycles: usize) -> Vec<f64> 
                 ..step_context(125.0)
             };
             last = compute_once(block, &ctx, &[], inputs);
-            let offsets: Vec<usize> = vec![0, 2, 3, 4, 5, 6];
+            let offsets = input_offsets(&*block);
             block.end_step(&ctx, &mut [], Inputs::new(inputs, &offsets)).unwrap();
         }
     }
@@ -339,35 +343,38 @@ fn heat_balance_film_temperature_closes_the_balance() {
     let iso = run_cycles(plain.as_mut(), &inputs, 1);
     assert_eq!(iso[18], t_in);
     let mut none =
-        TestBuild::new(&format!("type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: none}}\n")).oil_grade(OIL).build();
+        TestBuild::new(&format!("type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: none}}\n"))
+            .oil_grade(OIL)
+            .build();
     assert_eq!(run_cycles(none.as_mut(), &inputs, 2), iso);
-    let mut hot = TestBuild::new(&format!(
-        "type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: heat_balance}}\n"
-    )).oil_grade(OIL).build();
+    let mut hot =
+        TestBuild::new(&format!("type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: heat_balance}}\n"))
+            .oil_grade(OIL)
+            .build();
     let first = run_cycles(hot.as_mut(), &inputs, 1);
     // The first cycle runs at the supply temperature.
     assert_eq!(first[1], iso[1]);
     let out = run_cycles(hot.as_mut(), &inputs, 12);
     let (power, flow, t_eff) = (out[1], out[17], out[18]);
-    let rise = crate::physics::film_thermal::effective_temperature_rise(
-        power,
-        oil.heat_capacity_flow(t_eff, flow),
-        0.5,
-        0.0,
-    );
+    let rise =
+        crate::physics::film_thermal::effective_temperature_rise(power, oil.heat_capacity_flow(t_eff, flow), 0.5, 0.0);
     assert!((t_eff - t_in - rise).abs() < 1e-6 * rise, "T_eff {t_eff}, balance rise {rise}");
     assert!(rise > 1.0 && power < iso[1], "rise {rise} K, {power} W vs isothermal {} W", iso[1]);
     // With conduction to the structure the film heats less.
     let mut cooled = TestBuild::new(&format!(
         "type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: heat_balance, conductance: 5 W/K}}\n"
-    )).oil_grade(OIL).build();
+    ))
+    .oil_grade(OIL)
+    .build();
     let c = run_cycles(cooled.as_mut(), &inputs, 12);
     assert!(c[18] < t_eff && c[18] > t_in && c[1] > power);
     // A pressurised full groove feeds oil through the film: more flow, a cooler film.
     let mut fed = TestBuild::new(&format!(
         "type: journal_bearing\nfidelity: qss\n{GEOMETRY}supply_pressure: 3 bar\nsupply_groove_width: 5 mm\n\
          thermal: {{model: heat_balance}}\n"
-    )).oil_grade(OIL).build();
+    ))
+    .oil_grade(OIL)
+    .build();
     let f = run_cycles(fed.as_mut(), &inputs, 12);
     assert!(f[18] < t_eff && f[18] > t_in, "fed {} K, side flow only {t_eff} K", f[18]);
 }
@@ -376,12 +383,12 @@ fn heat_balance_film_temperature_closes_the_balance() {
 fn heat_balance_needs_a_film_and_valid_parameters() {
     let e = TestBuild::new(&format!("type: journal_bearing\n{GEOMETRY}thermal: {{model: heat_balance}}\n")).error();
     assert_eq!(e.param.as_deref(), Some("thermal.model"));
-    for (field, value) in
-        [("mixing_factor", "0"), ("mixing_factor", "1.5"), ("relaxation", "0"), ("conductance", "-1")]
+    for (field, value) in [("mixing_factor", "0"), ("mixing_factor", "1.5"), ("relaxation", "0"), ("conductance", "-1")]
     {
         let e = TestBuild::new(&format!(
             "type: journal_bearing\nfidelity: qss\n{GEOMETRY}thermal: {{model: heat_balance, {field}: {value}}}\n"
-        )).error();
+        ))
+        .error();
         assert_eq!(e.param.as_deref(), Some(format!("thermal.{field}").as_str()), "{field} {value}");
     }
     // Off by default, and left out of the resolved spec.

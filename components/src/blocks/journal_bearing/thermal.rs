@@ -11,8 +11,8 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::block::{require_non_negative, BuildError, StepContext};
 use super::Fidelity;
+use crate::block::{require_non_negative, BuildError, StepContext};
 use crate::physics::film_thermal::{solve_effective_temperature, FilmHeatBalance};
 use crate::physics::oil::Oil;
 use crate::units::{Ratio, ThermalConductance, VolumeFlow};
