@@ -342,7 +342,7 @@ mod tests {
         let iface = b.interface().clone();
         assert_eq!(iface.sections.len(), 2);
         // The cam angle does not wait for the cam torque: no algebraic loop with the valves.
-        assert!(!iface.sections[0].reads.contains(&iface.input_named("cam_torque")));
+        assert!(!iface.sections[0].reads.contains(&iface.input(IN.cam_torque)));
         // inputs: crank_speed, crank_angle, cam_torque
         let out = run(b.as_mut(), &step(200.0), &[200.0, 3.0 * PI, 12.0]);
         assert!((out[0] - 1.5 * PI).abs() < 1e-15);

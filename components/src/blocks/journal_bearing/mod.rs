@@ -44,7 +44,7 @@
 //! it (for oil holes). `drag_torque = friction_power / crank_speed` is what the crankshaft
 //! supplies for the loss.
 //!
-//! Layout (as `physics::reynolds`): [`spec`] the YAML spec, its validation and build; this module
+//! Layout (as `physics::reynolds`): `spec` the YAML spec, its validation and build; this module
 //! the runtime block (ports, the `Block` impl, the outputs every fidelity shares, the
 //! quasi-steady start and the eccentricity clamp); one file per fidelity (`revolute`, `qss`,
 //! `map`, `hd`), each a type behind the private `Model` trait; [`thermal`] the heat-balance
