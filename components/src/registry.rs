@@ -7,27 +7,9 @@
 
 pub use crate::block::BlockType;
 
-/// Every block type, in catalogue order.
+/// Every block type, in catalogue order (the catalogue of [`crate::blocks`]).
 pub fn block_types() -> &'static [BlockType] {
-    &[
-        crate::blocks::oil::TYPE,
-        crate::blocks::oil_thermal::TYPE,
-        crate::blocks::crankshaft::TYPE,
-        crate::blocks::conrod::TYPE,
-        crate::blocks::cylinder::TYPE,
-        crate::blocks::journal_bearing::TYPE,
-        crate::blocks::ring_pack::TYPE,
-        crate::blocks::piston_skirt::TYPE,
-        crate::blocks::pumps::oil_pump::TYPE,
-        crate::blocks::pumps::coolant_pump::TYPE,
-        crate::blocks::pumps::fuel_pump::TYPE,
-        crate::blocks::pumps::common_rail_pump::TYPE,
-        crate::blocks::accessory::TYPE,
-        crate::blocks::empirical_engine::TYPE,
-        crate::blocks::camshaft::TYPE,
-        crate::blocks::valvetrain::TYPE,
-        crate::blocks::bobweight::TYPE,
-    ]
+    crate::blocks::CATALOGUE
 }
 
 /// The block type with tag `tag`.

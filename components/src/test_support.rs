@@ -37,7 +37,6 @@ pub(crate) struct TestBuild {
     files: Vec<(String, String)>,
 }
 
-#[allow(dead_code)] // Until every block test module builds through it.
 impl TestBuild {
     /// A block from its YAML spec (`type:` first).
     pub fn new(yaml: &str) -> TestBuild {

@@ -418,13 +418,6 @@ impl Interface {
         Interface { inputs, outputs, sections: Vec::new(), states: Vec::new(), input_spans, output_spans }
     }
 
-    /// Instantiate a [`PortTable`]: array ports get `array_len(name)` members.
-    pub fn from_table_named(table: &PortTable, array_len: impl Fn(&str) -> usize) -> Self {
-        let (inputs, input_spans) = expand(table.inputs, |i| array_len(table.inputs[i].name));
-        let (outputs, output_spans) = expand(table.outputs, |i| array_len(table.outputs[i].name));
-        Interface { inputs, outputs, sections: Vec::new(), states: Vec::new(), input_spans, output_spans }
-    }
-
     /// Index of scalar input `port` (the first member of an array port).
     #[inline]
     pub fn input(&self, port: InputPort) -> usize {
@@ -461,46 +454,12 @@ impl Interface {
         self.output_spans[port.0].clone()
     }
 
-    /// Index of the input named `name`. Panics if absent (transitional: use [`Interface::input`]).
-    pub fn input_named(&self, name: &str) -> usize {
-        self.inputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("block has no input `{name}`"))
-    }
-
-    /// Index of the output named `name`. Panics if absent (transitional: use [`Interface::output`]).
-    pub fn output_named(&self, name: &str) -> usize {
-        self.outputs.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("block has no output `{name}`"))
-    }
-
     /// Add a section computing `outputs` from the inputs `reads`; an array port stands for all
     /// its members.
     pub fn section(mut self, name: &'static str, outputs: &[OutputPort], reads: &[InputPort]) -> Self {
         let outputs = outputs.iter().flat_map(|p| self.output_spans[p.0].clone()).collect();
         let reads = reads.iter().flat_map(|p| self.input_spans[p.0].clone()).collect();
         self.sections.push(Section { name, outputs, reads });
-        self
-    }
-
-    /// Add a section computing the outputs named `outputs` from the inputs named `reads`.
-    /// A name ending in `[]` stands for every member of an array port (transitional: use
-    /// [`Interface::section`]).
-    pub fn section_named(mut self, name: &'static str, outputs: &[&str], reads: &[&str]) -> Self {
-        fn indices(ports: &[Port], names: &[&str]) -> Vec<usize> {
-            let mut out = Vec::new();
-            for n in names {
-                if let Some(base) = n.strip_suffix("[]") {
-                    let prefix = format!("{base}[");
-                    out.extend(ports.iter().enumerate().filter(|(_, p)| p.name.starts_with(&prefix)).map(|(i, _)| i));
-                } else {
-                    match ports.iter().position(|p| p.name == *n) {
-                        Some(i) => out.push(i),
-                        None => panic!("section: no port `{n}`"),
-                    }
-                }
-            }
-            out
-        }
-        let section = Section { name, outputs: indices(&self.outputs, outputs), reads: indices(&self.inputs, reads) };
-        self.sections.push(section);
         self
     }
 
