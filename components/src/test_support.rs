@@ -376,16 +376,7 @@ pub(crate) fn motored_pressure(crank: &crate::physics::kinematics::SliderCrank, 
 /// 0, crank angle 0, 0.5 deg steps of a 720 deg cycle): blocks that treat a run's first step
 /// apart (the journal bearing's quasi-steady start) run as in any later step.
 pub(crate) fn running_step_context(speed: f64) -> StepContext {
-    StepContext {
-        time: 0.0,
-        crank_angle: 0.0,
-        cycle_angle: 4.0 * std::f64::consts::PI,
-        step_angle: 0.5f64.to_radians(),
-        step_time: 0.5f64.to_radians() / speed,
-        cycle: 0,
-        step: 1,
-        operating_point: operating_point(speed),
-    }
+    StepContext { step: 1, ..step_context(operating_point(speed), 0.0, 0.5f64.to_radians() / speed) }
 }
 
 /// Where each input of `block` starts in a flat input buffer (vectors take two numbers).
@@ -403,15 +394,5 @@ pub(crate) fn output_slot(block: &dyn Block, port: OutputPort) -> usize {
 /// numbers); returns the outputs in output order (NaN where no section wrote), vectors as two
 /// numbers.
 pub(crate) fn compute_once(block: &mut dyn Block, ctx: &StepContext, x: &[f64], inputs: &[f64]) -> Vec<f64> {
-    let iface = block.interface().clone();
-    let input_offsets = offsets(iface.inputs.iter().map(|p| p.quantity.width()));
-    let n_inputs: usize = iface.inputs.iter().map(|p| p.quantity.width()).sum();
-    assert_eq!(inputs.len(), n_inputs, "inputs in port order, vectors as two numbers");
-    let output_offsets = offsets(iface.outputs.iter().map(|p| p.quantity.width()));
-    let mut values = vec![f64::NAN; iface.outputs.iter().map(|p| p.quantity.width()).sum()];
-    for s in 0..iface.sections.len() {
-        let mut outputs = Outputs::new(&mut values, &output_offsets);
-        block.compute(s, ctx, x, Inputs::new(inputs, &input_offsets), &mut outputs).expect("computes");
-    }
-    values
+    evaluate(block, ctx, x, inputs).expect("computes").values
 }
