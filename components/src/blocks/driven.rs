@@ -27,12 +27,12 @@
 //!      spec, calls [`Drive::new`] and returns [`Driven::boxed`];
 //!    - its tests, through `crate::test_support` (`TestBuild`, `evaluate_at`) and this module's
 //!      `tests::check_catalogue` and `tests::check_energy`.
-//! 2. Add `pub mod <name>;` to `blocks/mod.rs` (Rust declares every module in its parent).
-//! 3. Add `crate::blocks::<name>::TYPE,` to the list in `registry.rs` (the catalogue `list`,
-//!    `schema` and the registry test read; the registry test then builds and round-trips the
-//!    example).
+//! 2. Add one line `<name> => [<name>::TYPE],` to the catalogue in `blocks/mod.rs`, where the
+//!    type should appear in `tribograph list`: it declares the module and catalogues the type
+//!    (`list`, `schema`, the study layer and the registry test read the catalogue; the registry
+//!    test then builds and round-trips the example).
 //!
-//! Three files: the new one, and one line in each of `blocks/mod.rs` and `registry.rs`.
+//! Two files: the new one, and one line in `blocks/mod.rs`.
 
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 
