@@ -160,6 +160,25 @@ fn errors_are_reported_with_location_and_exit_code_2() {
     assert!(stderr.contains("wrong dimension") && stderr.contains("bad.yaml:"), "{stderr}");
 }
 
+/// A diagnostic past column 65 535 (where format widths end) is rendered, not a panic: exit 2,
+/// the located message, a window of the line.
+#[test]
+fn an_error_far_along_a_long_line_exits_2_with_its_location() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("long.yaml");
+    let text = format!(
+        "{{model: tiny, engine: {{cylinders: 1, bore: 86 mm, stroke: 86 mm}}, operating_point: {{speed: 2000 rpm}},{}\
+         blocks: {{main: {{type: journal_bearing, fidelity: revolute, diameter: 55 mm, width: 20 mm, clearence: 25 um}}}}}}\n",
+        " ".repeat(80_000)
+    );
+    std::fs::write(&path, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_tribograph")).args(["check", path.to_str().unwrap()]).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("clearence") && stderr.contains("long.yaml:1:80"), "{stderr}");
+    assert!(stderr.len() < 5_000, "the line is shown as a window: {} bytes", stderr.len());
+}
+
 #[test]
 fn the_readme_first_model_runs() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();

@@ -282,7 +282,7 @@ impl ModelError {
         struct Rendered {
             message: String,
             #[source_code]
-            src: Option<NamedSource<String>>,
+            src: Option<Snippet>,
             #[label("{label}")]
             span: Option<miette::SourceSpan>,
             label: String,
@@ -304,10 +304,16 @@ impl ModelError {
         let (src, span) = match (&self.position, self.origin.as_ref().and_then(|o| o.file())) {
             (Some(p), Some(file)) => {
                 let len = file.text[p.offset..].find(['\n', '#']).unwrap_or(0).max(1);
-                (
-                    Some(NamedSource::new(&file.name, file.text.clone())),
-                    Some(miette::SourceSpan::new(p.offset.into(), len)),
-                )
+                match LineWindow::around(&file.name, &file.text, p) {
+                    Some(window) => {
+                        let span = window.span();
+                        (Some(Snippet::Window(window)), Some(span))
+                    }
+                    None => (
+                        Some(Snippet::File(NamedSource::new(&file.name, file.text.clone()))),
+                        Some(miette::SourceSpan::new(p.offset.into(), len)),
+                    ),
+                }
             }
             _ => (None, None),
         };
@@ -322,5 +328,117 @@ impl ModelError {
             }
         }
         miette::Report::new(r)
+    }
+}
+
+/// Longest source line (bytes) miette shows whole; a longer line is shown as a window of it
+/// around the error. miette pads labels with format widths, which Rust caps at 65 535: a label
+/// past that column would panic the printer, and a line of many thousand columns is unreadable.
+const LONGEST_SHOWN_LINE: usize = 240;
+
+/// Bytes of a long line shown on each side of the error.
+const WINDOW_HALF_WIDTH: usize = 80;
+
+/// What a rendered error shows its source from: the whole file, or a window of a long line.
+#[derive(Debug)]
+enum Snippet {
+    File(NamedSource<String>),
+    Window(LineWindow),
+}
+
+impl SourceCode for Snippet {
+    fn read_span<'a>(
+        &'a self,
+        span: &miette::SourceSpan,
+        before: usize,
+        after: usize,
+    ) -> Result<Box<dyn miette::SpanContents<'a> + 'a>, miette::MietteError> {
+        match self {
+            Snippet::File(s) => s.read_span(span, before, after),
+            Snippet::Window(w) => w.read_span(span, before, after),
+        }
+    }
+}
+
+/// A window of one long source line around an error: `...` + up to [`WINDOW_HALF_WIDTH`]
+/// bytes on each side + `...`, read by miette at the error's true line and column (its offsets
+/// are the file's, so the label and the `[file:line:column]` header stay exact).
+#[derive(Debug)]
+struct LineWindow {
+    name: String,
+    /// The window text with its ellipses.
+    data: String,
+    /// File offset of the first byte of `data` (the leading ellipsis stands before the window).
+    offset: usize,
+    /// 0-based line and column of the error.
+    line: usize,
+    column: usize,
+    /// 0-based column of the first byte of `data`.
+    data_column: usize,
+    /// The error's span, within the window.
+    error: (usize, usize),
+}
+
+impl LineWindow {
+    /// The window of the line of `p` in `text`, if that line is too long to show whole.
+    fn around(name: &str, text: &str, p: &Position) -> Option<LineWindow> {
+        let at = p.offset.min(text.len());
+        let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = text[at..].find('\n').map_or(text.len(), |i| at + i);
+        if line_end - line_start <= LONGEST_SHOWN_LINE {
+            return None;
+        }
+        let floor = |mut i: usize| {
+            while !text.is_char_boundary(i) {
+                i -= 1;
+            }
+            i
+        };
+        let mut start = floor(at.saturating_sub(WINDOW_HALF_WIDTH).max(line_start));
+        let end = floor((at + WINDOW_HALF_WIDTH).min(line_end));
+        let error_end = text[at..end].find(['\n', '#']).map_or(end, |i| at + i);
+        let lead = if start >= line_start + 3 { "..." } else { "" };
+        if lead.is_empty() {
+            start = line_start;
+        }
+        let tail = if end < line_end { "..." } else { "" };
+        let data = format!("{}{}{}", lead, &text[start..end], tail);
+        let offset = start - lead.len();
+        let data_column = text[line_start..start].chars().count().saturating_sub(lead.len());
+        Some(LineWindow {
+            name: name.to_string(),
+            data,
+            offset,
+            line: p.line.saturating_sub(1),
+            column: p.column.saturating_sub(1),
+            data_column,
+            error: (at, (error_end - at).max(1)),
+        })
+    }
+
+    /// The error's span (file offsets).
+    fn span(&self) -> miette::SourceSpan {
+        miette::SourceSpan::new(self.error.0.into(), self.error.1)
+    }
+}
+
+impl SourceCode for LineWindow {
+    fn read_span<'a>(
+        &'a self,
+        _span: &miette::SourceSpan,
+        before: usize,
+        after: usize,
+    ) -> Result<Box<dyn miette::SpanContents<'a> + 'a>, miette::MietteError> {
+        // Without context miette reads the error's own position (its header); with context, the
+        // lines to show: here only the window.
+        let column = if before == 0 && after == 0 { self.column } else { self.data_column };
+        Ok(Box::new(miette::MietteSpanContents::new_named(
+            self.name.clone(),
+            self.data.as_bytes(),
+            miette::SourceSpan::new(self.offset.into(), self.data.len()),
+            self.line,
+            column,
+            1,
+        )))
     }
 }
