@@ -56,6 +56,7 @@ const SECTION_PATHS: &[&str] = &["engine", "operating_point", "simulation", "par
 const MAX_FROM_DEPTH: usize = 8;
 const MAX_INSTANCES: i64 = 256;
 const MAX_BLOCKS: usize = 10_000;
+use crate::sim::MAX_STEPS_PER_CYCLE;
 
 /// Where to read a model from and what to change in it.
 #[derive(Clone, Debug, Default)]
@@ -261,6 +262,7 @@ impl Loader<'_> {
             engine: typed.engine,
             operating_point: typed.operating_point,
             simulation: typed.simulation,
+            step_origin: typed.step_origin,
             blocks: model_blocks,
             connections,
             root_file: file,
@@ -837,11 +839,14 @@ struct Sections {
     engine: EngineSpec,
     operating_point: OperatingPointSpec,
     simulation: SimulationSpec,
+    /// Where `simulation.step` is written (else the section).
+    step_origin: Origin,
 }
 
 /// Stage typed sections: `engine`, `operating_point` and `simulation` deserialized (units
 /// into SI) and checked: a positive bore and stroke, 2 or 4 strokes, a step that divides the
-/// cycle, a tolerance in (0, 1), `2 <= min_cycles <= max_cycles`.
+/// cycle in at most [`MAX_STEPS_PER_CYCLE`] steps, a tolerance in (0, 1),
+/// `2 <= min_cycles <= max_cycles`.
 fn typed_sections(nodes: &SectionNodes) -> Result<Sections, ModelError> {
     let engine: EngineSpec = from_node(&nodes.engine).map_err(|e| ModelError::from_de(e, None).block("engine"))?;
     validate_engine(&engine, &nodes.engine)?;
@@ -849,8 +854,9 @@ fn typed_sections(nodes: &SectionNodes) -> Result<Sections, ModelError> {
         from_node(&nodes.operating_point).map_err(|e| ModelError::from_de(e, None).block("operating_point"))?;
     let simulation: SimulationSpec =
         from_node(&nodes.simulation).map_err(|e| ModelError::from_de(e, None).block("simulation"))?;
-    validate_simulation(&simulation, &nodes.simulation)?;
-    Ok(Sections { engine, operating_point, simulation })
+    validate_simulation(&simulation, &nodes.simulation, engine.cycle_angle())?;
+    let step_origin = nodes.simulation.get("step").map_or(nodes.simulation.origin.clone(), |n| n.origin.clone());
+    Ok(Sections { engine, operating_point, simulation, step_origin })
 }
 
 /// Stage block specs: every block deserialized into its typed spec (typetag on `type:`), in
@@ -1217,7 +1223,7 @@ fn validate_engine(engine: &EngineSpec, node: &Node) -> Result<(), ModelError> {
     Ok(())
 }
 
-fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelError> {
+fn validate_simulation(sim: &SimulationSpec, node: &Node, cycle_angle: f64) -> Result<(), ModelError> {
     let at = |k: &str| node.get(k).map(|n| n.origin.clone()).unwrap_or(node.origin.clone());
     let deg = sim.step.0.to_degrees();
     if !(deg > 0.0 && deg <= 10.0) || (720.0 / deg - (720.0 / deg).round()).abs() > 1e-9 {
@@ -1228,6 +1234,25 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelErr
         .block("simulation")
         .param("step")
         .help("a step in (0, 10] deg that divides 360 deg, e.g. 0.25 deg, 0.5 deg, 1 deg")
+        .at(&at("step")));
+    }
+    let steps = cycle_angle / sim.step.0;
+    if steps.round() > MAX_STEPS_PER_CYCLE as f64 {
+        let cycle_deg = cycle_angle.to_degrees();
+        return Err(ModelError::new(
+            ModelErrorKind::Limit,
+            format!(
+                "a crank-angle step of {} deg makes {steps:.4e} steps per {cycle_deg} deg cycle, more than \
+                 {MAX_STEPS_PER_CYCLE}",
+                short(deg)
+            ),
+        )
+        .block("simulation")
+        .param("step")
+        .help(format!(
+            "a step of at least {} deg ({MAX_STEPS_PER_CYCLE} steps per cycle), e.g. 0.25 deg, 0.5 deg, 1 deg",
+            cycle_deg / MAX_STEPS_PER_CYCLE as f64
+        ))
         .at(&at("step")));
     }
     if !(sim.tolerance > 0.0 && sim.tolerance < 1.0) {
@@ -1243,6 +1268,16 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node) -> Result<(), ModelErr
             .at(&at("max_cycles")));
     }
     Ok(())
+}
+
+/// `value` for a message: as written if it is plain, else in scientific notation (`1e-300`).
+fn short(value: f64) -> String {
+    let plain = format!("{value}");
+    if plain.len() > 12 {
+        format!("{value:.4e}")
+    } else {
+        plain
+    }
 }
 
 /// The connection lines of instance `i` of assembly `instance`: each line of `conns` with

@@ -84,6 +84,9 @@ pub struct Model {
     pub operating_point: OperatingPointSpec,
     /// Numerical knobs.
     pub simulation: SimulationSpec,
+    /// Where `simulation.step` is written (else the `simulation` section), for the limit on the
+    /// memory the step asks for ([`crate::sim::run_memory`]).
+    pub step_origin: node::Origin,
     /// Every block.
     pub blocks: Vec<ModelBlock>,
     /// Every connection, explicit.

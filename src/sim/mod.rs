@@ -44,6 +44,37 @@ const EXTRAPOLATION_MAX_RATIO: f64 = 0.8;
 /// Largest extrapolation step of a state, as a fraction of its amplitude over the cycle.
 const EXTRAPOLATION_MAX_STEP: f64 = 0.25;
 
+/// Most steps a cycle may have (`simulation.step` at least 0.00072 deg for a four-stroke
+/// cycle, 0.00036 deg for a two-stroke one; the library's engines run 0.25 to 1 deg, 720 to
+/// 2880 steps). Checked at load, so `check` reports it.
+pub const MAX_STEPS_PER_CYCLE: usize = 1_000_000;
+
+/// Most memory a run's per-step buffers may take: 4 GiB, a sixth of the 24 GiB machine the
+/// models are sized for, which leaves room for a sweep running a point on each of a few cores
+/// and for the reports. [`run_memory`] is the estimate checked against it, by `check` and
+/// before a run allocates.
+pub const MAX_RUN_MEMORY: u64 = 4 << 30;
+
+/// Bytes of the buffers a run of `compiled` allocates per step of the cycle, `n_steps` steps:
+/// the trace being recorded, the last cycle's record (and its copy in a failure's partial
+/// result), their crank angles, and the output history of every master of a slave block.
+pub fn run_memory(compiled: &Compiled, n_steps: usize) -> u64 {
+    let row_len = compiled.signals.len() as u64;
+    let mut master = vec![false; compiled.blocks.len()];
+    for slave in compiled.slaves.iter().flatten() {
+        master[slave.master] = true;
+    }
+    let history: u64 =
+        compiled.wiring.iter().zip(&master).filter(|(_, &m)| m).map(|(w, _)| w.local_len as u64).sum();
+    let per_step = 8 * (3 * row_len + 3 + history);
+    (n_steps as u64).saturating_mul(per_step)
+}
+
+/// Steps of a cycle of `cycle_angle` at `step` (rad), as the simulator rounds them.
+pub fn steps_per_cycle(cycle_angle: f64, step: f64) -> usize {
+    (cycle_angle / step).round() as usize
+}
+
 /// Why a run stopped early: which block, where, and everything computed before.
 #[derive(Debug)]
 pub struct SimError {
@@ -238,7 +269,7 @@ impl Simulator {
         } else {
             None
         };
-        let n_steps = (engine.cycle_angle() / settings.step.0).round() as usize;
+        let n_steps = steps_per_cycle(engine.cycle_angle(), settings.step.0);
         let mut history: Vec<History> = compiled.blocks.iter().map(|_| History::default()).collect();
         for slave in compiled.slaves.iter().flatten() {
             let m = slave.master;
@@ -291,7 +322,7 @@ impl Simulator {
     /// the blocks' initial states and every buffer the cycles reuse. Guarantees to the cycle
     /// loop a whole number of steps per cycle and buffers of their final sizes.
     fn allocate(&self) -> RunState {
-        let n_steps = (self.cycle_angle / self.settings.step.0).round() as usize;
+        let n_steps = steps_per_cycle(self.cycle_angle, self.settings.step.0);
         let step_angle = self.cycle_angle / n_steps as f64;
         let omega = self.op.speed;
         let h = step_angle / omega;

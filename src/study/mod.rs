@@ -21,7 +21,7 @@ use tribograph_components::registry;
 use crate::graph;
 use crate::model::node::{Node, NodeKind, Origin};
 use crate::model::{Model, ModelEdit, ModelError, ModelErrorKind};
-use crate::sim::{RawRun, SimError, Simulator};
+use crate::sim::{self, RawRun, SimError, Simulator};
 
 /// The operating point as reported.
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -236,7 +236,41 @@ pub fn oil_swap(model: &Model, name: &str) -> Result<Option<ModelEdit>, ModelErr
 pub fn check(model: &Model) -> Result<graph::Compiled, ModelError> {
     let op = model.operating_point.to_runtime();
     let built = model.build(op)?;
-    graph::compile(model, built.blocks, model.simulation.parallel_threshold_us)
+    let compiled = graph::compile(model, built.blocks, model.simulation.parallel_threshold_us)?;
+    check_run_memory(model, &compiled)?;
+    Ok(compiled)
+}
+
+/// The memory a run of `compiled` asks for per step ([`sim::run_memory`]) within
+/// [`sim::MAX_RUN_MEMORY`], else a `limit` error at `simulation.step`.
+fn check_run_memory(model: &Model, compiled: &graph::Compiled) -> Result<(), ModelError> {
+    let n_steps = sim::steps_per_cycle(model.engine.cycle_angle(), model.simulation.step.0);
+    let bytes = sim::run_memory(compiled, n_steps);
+    if bytes <= sim::MAX_RUN_MEMORY {
+        return Ok(());
+    }
+    let per_step = bytes as f64 / n_steps.max(1) as f64;
+    let steps = sim::MAX_RUN_MEMORY as f64 / per_step;
+    let gib = |b: f64| b / (1u64 << 30) as f64;
+    Err(ModelError::new(
+        ModelErrorKind::Limit,
+        format!(
+            "a crank-angle step of {:.4e} deg makes {n_steps} steps per cycle, whose traces of {} signals take \
+             {:.1} GiB, more than {} GiB",
+            model.simulation.step.0.to_degrees(),
+            compiled.signals.len(),
+            gib(bytes as f64),
+            gib(sim::MAX_RUN_MEMORY as f64)
+        ),
+    )
+    .block("simulation")
+    .param("step")
+    .help(format!(
+        "a step of at least {:.3e} deg for this model (at most {} steps per cycle)",
+        model.engine.cycle_angle().to_degrees() / steps.floor().max(1.0),
+        steps.floor()
+    ))
+    .at(&model.step_origin))
 }
 
 /// Run one operating point.
@@ -251,6 +285,7 @@ pub fn run(model: &Model, op: OperatingPoint) -> Result<RunResult, RunError> {
     }
     let built = model.build(op)?;
     let compiled = graph::compile(model, built.blocks, model.simulation.parallel_threshold_us)?;
+    check_run_memory(model, &compiled)?;
     let columns = trace_columns(&compiled);
     let friction: Vec<FrictionSource> = compiled
         .friction
