@@ -476,3 +476,23 @@ fn mixed_rings_on_the_md13() {
     let low = md13(&["cyl*/rings.fidelity=mixed", "cyl*/rings.rings.2.tangential_force=65N"]);
     assert!(rings(&low) < rings(&phased), "{} vs {}", rings(&low), rings(&phased));
 }
+
+/// A step that asks for more run memory than `sim::MAX_RUN_MEMORY` (the MD13's 1153 signals at
+/// 720 000 steps a cycle: about 19 GiB of traces) is a `limit` error at `simulation.step`, from
+/// `check` and from `run` before anything is allocated.
+#[test]
+fn a_step_whose_traces_exceed_the_memory_limit_is_a_limit_error() {
+    use tribograph::model::{load, LoadOptions, ModelErrorKind, ModelSource};
+    let source = ModelSource::Embedded("engines/volvo_md13.yaml".into());
+    let options = LoadOptions { overrides: vec!["simulation.step=0.001 deg".into()], ..LoadOptions::default() };
+    let model = load(&source, &options).unwrap();
+    let Err(e) = study::check(&model) else { panic!("expected the limit error") };
+    assert_eq!(e.kind(), ModelErrorKind::Limit, "{e}");
+    assert_eq!(e.param.as_deref(), Some("step"));
+    assert!(e.message.contains("GiB") && e.location().is_some_and(|l| l.contains("simulation.step")), "{e}");
+    match study::run(&model, model.operating_point.to_runtime()) {
+        Err(RunError::Model(e)) => assert_eq!(e.kind(), ModelErrorKind::Limit),
+        Err(e) => panic!("expected the limit error, got {e}"),
+        Ok(_) => panic!("expected the limit error"),
+    }
+}
