@@ -64,8 +64,7 @@ pub fn run_memory(compiled: &Compiled, n_steps: usize) -> u64 {
     for slave in compiled.slaves.iter().flatten() {
         master[slave.master] = true;
     }
-    let history: u64 =
-        compiled.wiring.iter().zip(&master).filter(|(_, &m)| m).map(|(w, _)| w.local_len as u64).sum();
+    let history: u64 = compiled.wiring.iter().zip(&master).filter(|(_, &m)| m).map(|(w, _)| w.local_len as u64).sum();
     let per_step = 8 * (3 * row_len + 3 + history);
     (n_steps as u64).saturating_mul(per_step)
 }

@@ -335,6 +335,19 @@ pub struct GridSettings {
     pub use_symmetry: bool,
 }
 
+impl GridSettings {
+    /// Most nodes (`n_theta * (n_z + 1)`) a solver takes: 10^6 (e.g. 2000 x 498). A node's
+    /// coefficients, fields and the warm-start and output copies take about 200 bytes, so a
+    /// solver at the bound holds about 200 MB: a dozen film bearings of an engine stay within a
+    /// tenth of a 24 GiB machine. The default grid has 1 530 nodes; the grid study's finest, 23 040.
+    pub const MAX_NODES: u64 = 1_000_000;
+
+    /// Nodes of the full-width grid, `n_theta * (n_z + 1)` (without overflow).
+    pub fn nodes(&self) -> u64 {
+        (self.n_theta as u64).saturating_mul((self.n_z as u64).saturating_add(1))
+    }
+}
+
 impl Default for GridSettings {
     /// 90 x 16: see the grid study in the tests (under 1 % in load against the finest grid for
     /// eccentricity ratios up to 0.9).
@@ -775,6 +788,15 @@ fn validate_problem(problem: &BearingProblem) -> Result<(), ReynoldsError> {
     }
     if grid.n_z < 2 || grid.n_z % 2 != 0 {
         return Err(ReynoldsError::InvalidInput(format!("n_z must be even and at least 2, got {}", grid.n_z)));
+    }
+    if grid.nodes() > GridSettings::MAX_NODES {
+        return Err(ReynoldsError::InvalidInput(format!(
+            "a grid of {} x {} has {} nodes, more than {}",
+            grid.n_theta,
+            grid.n_z,
+            grid.nodes(),
+            GridSettings::MAX_NODES
+        )));
     }
     let s = &problem.solver;
     positive_finite("tolerance", s.tolerance)?;

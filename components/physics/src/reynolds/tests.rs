@@ -654,6 +654,10 @@ fn invalid_inputs_are_errors() {
     let mut bad = rb_problem(1.0);
     bad.grid.n_z = 7;
     assert!(matches!(ReynoldsSolver::new(bad), Err(ReynoldsError::InvalidInput(_))));
+    // A grid beyond `GridSettings::MAX_NODES` is refused before anything is allocated.
+    let mut bad = rb_problem(1.0);
+    bad.grid = GridSettings { n_theta: 65536, n_z: 65536, use_symmetry: true };
+    assert!(matches!(ReynoldsSolver::new(bad), Err(ReynoldsError::InvalidInput(_))));
     let mut bad = rb_problem(1.0);
     bad.supply = Supply::None;
     bad.cavitation = Cavitation::MassConserving;

@@ -225,13 +225,30 @@ impl JournalBearingSpec {
 }
 
 impl JournalBearingSpec {
-    /// The `hd` grid (`hd_grid`), checked: at least 8 circumferential nodes and an even number
-    /// (at least 2) of axial intervals.
+    /// The `hd` grid (`hd_grid`), checked: at least 8 circumferential nodes, an even number
+    /// (at least 2) of axial intervals, and at most [`GridSettings::MAX_NODES`] nodes (the film
+    /// solver's memory grows with them, about 200 bytes a node).
     fn hd_grid_settings(&self) -> Result<GridSettings, BuildError> {
         let [n_theta, n_z] = self.hd_grid;
         if n_theta < 8 || n_z < 2 || n_z % 2 != 0 {
             return Err(BuildError::param("hd_grid", format!("{:?} is not a valid grid", self.hd_grid))
                 .valid("[circumferential nodes >= 8, even axial intervals >= 2], e.g. [48, 8]"));
+        }
+        let nodes = u64::from(n_theta) * (u64::from(n_z) + 1);
+        if nodes > GridSettings::MAX_NODES {
+            return Err(BuildError::param(
+                "hd_grid",
+                format!(
+                    "{:?} has {nodes} nodes (about {:.1} GB of film solver at 200 bytes a node), more than {}",
+                    self.hd_grid,
+                    nodes as f64 * 200e-9,
+                    GridSettings::MAX_NODES
+                ),
+            )
+            .valid(format!(
+                "circumferential nodes x (axial intervals + 1) <= {}, e.g. [48, 8] or [90, 16]",
+                GridSettings::MAX_NODES
+            )));
         }
         Ok(GridSettings { n_theta: n_theta as usize, n_z: n_z as usize, use_symmetry: true })
     }

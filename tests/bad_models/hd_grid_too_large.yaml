@@ -1,0 +1,12 @@
+# kind: build
+model: tiny
+engine: {cylinders: 1, bore: 86 mm, stroke: 86 mm}
+operating_point: {speed: 2000 rpm}
+blocks:
+  main:
+    type: journal_bearing
+    fidelity: hd
+    diameter: 55 mm
+    width: 20 mm
+    clearance: 25 um
+    hd_grid: [65536, 65536]
