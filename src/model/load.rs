@@ -452,6 +452,18 @@ impl Loader<'_> {
                 Some(from_node::<FrictionGroup>(&g).map_err(|e| ModelError::from_de(e, Some(name)).param("group"))?)
             }
         };
+        // The limit on blocks, checked as they expand: `count`s of blocks inside assemblies of
+        // `count` instances multiply, so waiting for the whole expansion could exhaust memory.
+        let adds = count.unwrap_or(1) as usize;
+        if out.len() + adds > MAX_BLOCKS {
+            return Err(ModelError::new(
+                ModelErrorKind::Limit,
+                format!("the model expands to more than {MAX_BLOCKS} blocks (at `{name}`, {adds} of them)"),
+            )
+            .block(name)
+            .help(format!("at most {MAX_BLOCKS} blocks after `count` and assemblies"))
+            .at(&node.origin));
+        }
         substitute(&mut node, parameters, 0)?;
         match count {
             None => out.push(PendingBlock { name: name.to_string(), node, group, dir }),
