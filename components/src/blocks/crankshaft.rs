@@ -168,6 +168,10 @@ fn wrap_pi(x: f64) -> f64 {
     }
 }
 
+/// Most cylinders a crankshaft has (the engine's limit, 256): its port arrays, throws and
+/// mains are sized by them; and so at most 257 main bearings.
+const MAX_CYLINDERS: u32 = 256;
+
 /// Check that `order` is a permutation of 1..=n; the message says what is wrong.
 fn check_permutation(order: &[u32], n: usize) -> Result<(), String> {
     if order.len() != n {
@@ -274,8 +278,13 @@ struct Crankshaft {
 #[typetag::serde(name = "crankshaft")]
 impl BlockSpec for CrankshaftSpec {
     fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
-        if self.cylinders == 0 {
-            return Err(BuildError::param("cylinders", "must be at least 1").valid("a whole number >= 1"));
+        if self.cylinders == 0 || self.cylinders > MAX_CYLINDERS {
+            let why = match self.cylinders {
+                0 => "must be at least 1".to_string(),
+                n => format!("{n} cylinders, more than {MAX_CYLINDERS}"),
+            };
+            return Err(BuildError::param("cylinders", why)
+                .valid(format!("a whole number from 1 to {MAX_CYLINDERS}")));
         }
         let n = self.cylinders as usize;
         let crank_radius = require_positive("crank_radius", self.crank_radius.si())?;
@@ -298,8 +307,9 @@ impl BlockSpec for CrankshaftSpec {
 
         // Mains and throw positions.
         let mains = match self.main_bearings {
-            Some(0) => {
-                return Err(BuildError::param("main_bearings", "must be at least 1").valid("a whole number >= 1"));
+            Some(m) if m == 0 || m > MAX_CYLINDERS + 1 => {
+                return Err(BuildError::param("main_bearings", format!("{m} main bearings"))
+                    .valid(format!("a whole number from 1 to {}", MAX_CYLINDERS + 1)));
             }
             Some(m) => m as usize,
             None => throw_count + 1,
@@ -1021,6 +1031,9 @@ mod tests {
                 "throw 2 carries no cylinder",
             ),
             ("cylinders: 0\nfiring_order: []\n", "cylinders", "at least 1"),
+            // Sizes of port arrays and mains are bounded before anything is allocated.
+            ("cylinders: 4000000000\nfiring_order: [1]\n", "cylinders", "more than 256"),
+            ("cylinders: 1\nfiring_order: [1]\nmain_bearings: 4000000000\n", "main_bearings", "main bearings"),
         ] {
             let e = build_err(&format!("{base}{yaml}"));
             assert_eq!(e.param.as_deref(), Some(param), "{yaml}: {e:?}");
