@@ -576,7 +576,9 @@ impl CrankshaftSpec {
                 .valid("throw numbers from 1"));
         }
         let count = *throws.iter().max().unwrap_or(&0) as usize;
-        if let Some(t) = (1..=count as u32).find(|t| !throws.contains(t)) {
+        // `n` cylinders leave a throw of 1..=n+1 empty if any is: the search stops there (a
+        // throw number of 4e9 would otherwise take as many searches).
+        if let Some(t) = (1..=count.min(n + 1) as u32).find(|t| !throws.contains(t)) {
             return Err(BuildError::param(
                 "cylinder_throw",
                 format!("throw {t} carries no cylinder, but throws up to {count} do"),
@@ -1034,6 +1036,7 @@ mod tests {
             // Sizes of port arrays and mains are bounded before anything is allocated.
             ("cylinders: 4000000000\nfiring_order: [1]\n", "cylinders", "more than 256"),
             ("cylinders: 1\nfiring_order: [1]\nmain_bearings: 4000000000\n", "main_bearings", "main bearings"),
+            ("cylinders: 2\nfiring_order: [1, 2]\ncylinder_throw: [1, 4000000000]\n", "cylinder_throw", "throw 2 carries"),
         ] {
             let e = build_err(&format!("{base}{yaml}"));
             assert_eq!(e.param.as_deref(), Some(param), "{yaml}: {e:?}");
