@@ -56,6 +56,9 @@ const SECTION_PATHS: &[&str] = &["engine", "operating_point", "simulation", "par
 const MAX_FROM_DEPTH: usize = 8;
 const MAX_INSTANCES: i64 = 256;
 const MAX_BLOCKS: usize = 10_000;
+/// Most threads `simulation.threads` asks for: each is spawned with its stack when a run
+/// starts (0, the default, takes one per core).
+const MAX_THREADS: u32 = 1024;
 use crate::sim::MAX_STEPS_PER_CYCLE;
 
 /// Where to read a model from and what to change in it.
@@ -857,8 +860,8 @@ struct Sections {
 
 /// Stage typed sections: `engine`, `operating_point` and `simulation` deserialized (units
 /// into SI) and checked: a positive bore and stroke, 2 or 4 strokes, a step that divides the
-/// cycle in at most [`MAX_STEPS_PER_CYCLE`] steps, a tolerance in (0, 1),
-/// `2 <= min_cycles <= max_cycles`.
+/// cycle in at most [`MAX_STEPS_PER_CYCLE`] steps, at most [`MAX_THREADS`] threads, a
+/// tolerance in (0, 1), `2 <= min_cycles <= max_cycles`.
 fn typed_sections(nodes: &SectionNodes) -> Result<Sections, ModelError> {
     let engine: EngineSpec = from_node(&nodes.engine).map_err(|e| ModelError::from_de(e, None).block("engine"))?;
     validate_engine(&engine, &nodes.engine)?;
@@ -1266,6 +1269,16 @@ fn validate_simulation(sim: &SimulationSpec, node: &Node, cycle_angle: f64) -> R
             cycle_deg / MAX_STEPS_PER_CYCLE as f64
         ))
         .at(&at("step")));
+    }
+    if sim.threads > MAX_THREADS {
+        return Err(ModelError::new(
+            ModelErrorKind::Limit,
+            format!("{} threads, more than {MAX_THREADS}", sim.threads),
+        )
+        .block("simulation")
+        .param("threads")
+        .help(format!("0 (all cores) or a count of threads up to {MAX_THREADS}"))
+        .at(&at("threads")));
     }
     if !(sim.tolerance > 0.0 && sim.tolerance < 1.0) {
         return Err(ModelError::new(ModelErrorKind::InvalidValue, "must be in (0, 1)")
