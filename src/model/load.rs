@@ -1241,19 +1241,19 @@ fn validate_engine(engine: &EngineSpec, node: &Node) -> Result<(), ModelError> {
 fn validate_simulation(sim: &SimulationSpec, node: &Node, cycle_angle: f64) -> Result<(), ModelError> {
     let at = |k: &str| node.get(k).map(|n| n.origin.clone()).unwrap_or(node.origin.clone());
     let deg = sim.step.0.to_degrees();
-    if !(deg > 0.0 && deg <= 10.0) || (720.0 / deg - (720.0 / deg).round()).abs() > 1e-9 {
+    let cycle_deg = cycle_angle.to_degrees();
+    if !(deg > 0.0 && deg <= 10.0) || (cycle_deg / deg - (cycle_deg / deg).round()).abs() > 1e-9 {
         return Err(ModelError::new(
             ModelErrorKind::InvalidValue,
             format!("a crank-angle step of {deg} deg does not divide the cycle"),
         )
         .block("simulation")
         .param("step")
-        .help("a step in (0, 10] deg that divides 360 deg, e.g. 0.25 deg, 0.5 deg, 1 deg")
+        .help(format!("a step in (0, 10] deg that divides the {cycle_deg} deg cycle, e.g. 0.25 deg, 0.5 deg, 1 deg"))
         .at(&at("step")));
     }
     let steps = cycle_angle / sim.step.0;
     if steps.round() > MAX_STEPS_PER_CYCLE as f64 {
-        let cycle_deg = cycle_angle.to_degrees();
         return Err(ModelError::new(
             ModelErrorKind::Limit,
             format!(
