@@ -77,6 +77,8 @@ pub enum Dimension {
     ThermalConductance,
     /// Joule per kelvin (heat capacity).
     HeatCapacity,
+    /// Cubic metre per second per pascal (a valve's flow per pressure above its setting).
+    FlowPerPressure,
 }
 
 impl Dimension {
@@ -113,6 +115,7 @@ impl Dimension {
             InverseTemperature => "1/K",
             ThermalConductance => "W/K",
             HeatCapacity => "J/K",
+            FlowPerPressure => "m3/(s.Pa)",
         }
     }
 
@@ -149,6 +152,7 @@ impl Dimension {
             InverseTemperature => "inverse temperature",
             ThermalConductance => "thermal conductance",
             HeatCapacity => "heat capacity",
+            FlowPerPressure => "volume flow per pressure",
         }
     }
 
@@ -233,6 +237,7 @@ impl Dimension {
             InverseTemperature => &[("1/K", 1.0, 0.0)],
             ThermalConductance => &[("W/K", 1.0, 0.0)],
             HeatCapacity => &[("J/K", 1.0, 0.0), ("kJ/K", 1e3, 0.0)],
+            FlowPerPressure => &[("m3/(s.Pa)", 1.0, 0.0), ("l/min/bar", 1e-3 / 60.0 / 1e5, 0.0)],
         }
     }
 
@@ -266,6 +271,7 @@ impl Dimension {
         Dimension::InverseTemperature,
         Dimension::ThermalConductance,
         Dimension::HeatCapacity,
+        Dimension::FlowPerPressure,
     ];
 }
 
@@ -565,6 +571,8 @@ quantity_types! {
     ThermalConductance => ThermalConductance;
     /// A heat capacity in J/K.
     HeatCapacity => HeatCapacity;
+    /// A volume flow per pressure in m3/(s.Pa) (`20 l/min/bar`).
+    FlowPerPressure => FlowPerPressure;
     /// A pure number (a ratio or coefficient); `%` is accepted.
     Ratio => Dimensionless;
 }

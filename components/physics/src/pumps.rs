@@ -147,6 +147,115 @@ pub fn oil_pump(k: &OilPumpCoefficients, pump_speed: f64, viscosity: f64, relief
     OilPumpPoint { pressure, power: oil_pump_power_at_pressure(k, pump_speed, viscosity, pressure), relief_open }
 }
 
+/// A positive-displacement pump (gear, gerotor, vane) in Wilson's slip model (W. E. Wilson,
+/// "Positive-displacement pumps and fluid motors", 1950, in the form of H. E. Merritt,
+/// *Hydraulic Control Systems*, 1967, ch. 4, with Merritt's coefficient names). With
+/// `D = V_d / (2 pi)` the displacement per radian and `omega = 2 pi n` the pump speed:
+///
+/// - delivered flow `Q = D omega - C_s D dp / mu` (theoretical flow `Q_th = V_d n` less the
+///   laminar slip, the internal leakage across the clearances, proportional to pressure rise
+///   over viscosity);
+/// - shaft torque `T = D dp + C_d D mu omega + C_f D dp` (ideal, viscous drag, Coulomb
+///   friction; Merritt's breakaway torque `T_c` is left out);
+/// - shaft power `T omega`.
+///
+/// Merritt writes `D` per radian; with `V_d` per revolution the same model is `Q_s = C_s V_d
+/// dp / (2 pi mu)` and `T = V_d dp / (2 pi) + C_d mu V_d n + C_f V_d dp / (2 pi)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplacementPump {
+    /// Displacement per revolution `V_d`, m3 (> 0).
+    pub displacement: f64,
+    /// Laminar slip coefficient `C_s` (>= 0, dimensionless).
+    pub slip_coefficient: f64,
+    /// Viscous drag coefficient `C_d` (>= 0, dimensionless).
+    pub viscous_drag_coefficient: f64,
+    /// Coulomb friction coefficient `C_f` (>= 0, dimensionless): friction torque per ideal torque.
+    pub friction_coefficient: f64,
+}
+
+/// The oil circuit on a pump's delivery: one laminar conductance for the consumers (laminar
+/// orifices and bearing clearances: `Q_c = G dp / mu`) and a relief valve, closed below its
+/// cracking pressure and passing `Q_r = k_r (dp - p_crack)` above it. The bearings' own feed
+/// flows are not modelled separately.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OilCircuit {
+    /// Circuit conductance `G`, m3 (> 0): consumer flow times viscosity per pressure.
+    pub conductance: f64,
+    /// Relief valve cracking pressure `p_crack`, Pa (> 0).
+    pub relief_cracking_pressure: f64,
+    /// Relief valve rate `k_r`, m3/(s.Pa) (> 0): relief flow per pressure above cracking.
+    pub relief_rate: f64,
+}
+
+/// The operating point of a displacement pump on its oil circuit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplacementPumpPoint {
+    /// Gallery (delivery) pressure rise `dp`, Pa.
+    pub pressure: f64,
+    /// Theoretical flow `Q_th = V_d n`, m3/s.
+    pub theoretical_flow: f64,
+    /// Slip flow `Q_s = C_s V_d dp / (2 pi mu)`, m3/s.
+    pub slip_flow: f64,
+    /// Delivered flow `Q = Q_th - Q_s`, m3/s (>= 0).
+    pub delivered_flow: f64,
+    /// Flow through the consumers `Q_c = G dp / mu`, m3/s.
+    pub consumer_flow: f64,
+    /// Flow through the relief valve, m3/s (0 while it is closed).
+    pub relief_flow: f64,
+    /// Shaft torque, N.m.
+    pub torque: f64,
+    /// Shaft power `T 2 pi n`, W.
+    pub power: f64,
+    /// Whether the relief valve is open (`dp > p_crack`).
+    pub relief_open: bool,
+}
+
+/// A displacement pump on its oil circuit at pump speed `pump_speed` (rad/s, magnitude used) in
+/// oil of dynamic viscosity `viscosity` (Pa.s, > 0), solved in closed form. The flow balance
+/// `Q_th - C_s D dp / mu = G dp / mu` gives `dp = Q_th mu / (G + C_s D)`; when that exceeds
+/// `p_crack` the relief opens and `Q_th - C_s D dp / mu = G dp / mu + k_r (dp - p_crack)`
+/// gives `dp = (Q_th + k_r p_crack) / ((G + C_s D) / mu + k_r)` (the balance is piecewise
+/// linear in `dp` and continuous at `p_crack`). Both pressures rise with viscosity: cold oil
+/// raises the gallery pressure until the relief valve opens, and the pump takes more power.
+pub fn displacement_pump(
+    pump: &DisplacementPump,
+    circuit: &OilCircuit,
+    pump_speed: f64,
+    viscosity: f64,
+) -> DisplacementPumpPoint {
+    let omega = pump_speed.abs();
+    let d = pump.displacement / (2.0 * PI);
+    let theoretical_flow = d * omega;
+    // Conductance of consumers plus slip, m3: flow = this * dp / mu.
+    let leak = circuit.conductance + pump.slip_coefficient * d;
+    let closed = theoretical_flow * viscosity / leak;
+    let relief_open = closed > circuit.relief_cracking_pressure;
+    let pressure = if relief_open {
+        (theoretical_flow + circuit.relief_rate * circuit.relief_cracking_pressure)
+            / (leak / viscosity + circuit.relief_rate)
+    } else {
+        closed
+    };
+    let slip_flow = pump.slip_coefficient * d * pressure / viscosity;
+    let consumer_flow = circuit.conductance * pressure / viscosity;
+    let relief_flow =
+        if relief_open { circuit.relief_rate * (pressure - circuit.relief_cracking_pressure) } else { 0.0 };
+    let torque = d * pressure
+        + pump.viscous_drag_coefficient * d * viscosity * omega
+        + pump.friction_coefficient * d * pressure;
+    DisplacementPumpPoint {
+        pressure,
+        theoretical_flow,
+        slip_flow,
+        delivered_flow: (theoretical_flow - slip_flow).max(0.0),
+        consumer_flow,
+        relief_flow,
+        torque,
+        power: torque * omega,
+        relief_open,
+    }
+}
+
 /// Coolant pump drive power, W, 002 eq 27: `N = k1 (k2 n)^3 / mu` with `n` in rpm and `mu` in
 /// mPa.s (see the module documentation). `pump_speed` in rad/s (magnitude used), `viscosity`
 /// the coolant's dynamic viscosity in Pa.s (> 0).

@@ -168,7 +168,8 @@ const DRAG_TORQUE: PortDef = PortDef::output(
 const PUMP_SPEED: PortDef =
     PortDef::diagnostic("pump_speed", Quantity::AngularVelocity, "pump shaft speed, drive_ratio * crank_speed");
 
-/// The oil pump of 002 eqs 24-25 with a relief valve.
+/// The oil pump: 002 eqs 24-25 with a relief valve (fidelity `correlation`, the default) or a
+/// positive-displacement pump on a laminar oil circuit (fidelity `displacement`).
 pub mod oil_pump {
     use std::sync::Arc;
 
@@ -176,34 +177,124 @@ pub mod oil_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
-    use crate::block::{require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext, BuildError, Quantity};
+    use crate::block::{
+        require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockType, BuildContext,
+        BuildError, Quantity,
+    };
     use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad};
     use crate::physics::oil::Oil;
-    use crate::physics::pumps::{self, OilPumpCoefficients};
-    use crate::units::{Pressure, Ratio};
+    use crate::physics::pumps::{self, DisplacementPump, OilCircuit, OilPumpCoefficients};
+    use crate::units::{FlowPerPressure, Pressure, Ratio, Volume};
 
     fn default_oil() -> String {
         "oil".to_string()
     }
 
-    /// An engine oil pump: 002 eqs 24-25. Below its relief setting the pressure rises as
-    /// `(k1 n)^2 (k2 mu / k1)^k3` and the power is eq 25; above, the relief valve holds the
+    /// How the oil pump is modelled. The ports are the same for both.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+    #[serde(rename_all = "snake_case")]
+    pub enum Fidelity {
+        /// 002 eqs 24-25 (`k1`, `k2`, `k3`, `relief_pressure`). As printed they divide by the
+        /// viscosity, so the pump takes less power in cold oil.
+        #[default]
+        Correlation,
+        /// A positive-displacement pump in Wilson's slip model (Merritt ch. 4) on one laminar
+        /// circuit conductance with a linear relief valve (`displacement`,
+        /// `circuit_conductance`, `slip_coefficient`, `viscous_drag_coefficient`,
+        /// `friction_coefficient`, `relief_cracking_pressure`, `relief_rate`): the gallery
+        /// pressure rises with viscosity, so the pump takes more power in cold oil.
+        Displacement,
+    }
+
+    impl Fidelity {
+        fn is_default(&self) -> bool {
+            *self == Fidelity::Correlation
+        }
+
+        fn name(self) -> &'static str {
+            match self {
+                Fidelity::Correlation => "correlation",
+                Fidelity::Displacement => "displacement",
+            }
+        }
+    }
+
+    /// An engine oil pump, at one of two fidelities.
+    ///
+    /// `correlation` (the default): 002 eqs 24-25. Below its relief setting the pressure rises
+    /// as `(k1 n)^2 (k2 mu / k1)^k3` and the power is eq 25; above, the relief valve holds the
     /// pressure and the power is eq 24, `k1 n dP_max / mu` (n the pump speed in rev/s, mu the
     /// oil's low-shear viscosity in mPa.s, pressures in kPa, power in W: the units are ASSUMED,
     /// see `crate::physics::pumps`).
+    ///
+    /// `displacement`: a gear, gerotor or vane pump in Wilson's slip model (W. E. Wilson 1950,
+    /// in the form of Merritt, *Hydraulic Control Systems*, ch. 4; see
+    /// [`crate::physics::pumps::displacement_pump`]): theoretical flow `V_d n`, laminar slip
+    /// `C_s V_d dp / (2 pi mu)`, torque `V_d dp / (2 pi) (1 + C_f) + C_d mu V_d n`. The circuit
+    /// on its delivery is one laminar conductance (`Q_c = G dp / mu`; the bearings' own feed
+    /// flows come later) with a relief valve opening linearly above its cracking pressure, and
+    /// the gallery pressure is the closed-form solution of the flow balance each evaluation.
+    /// Example:
+    ///
+    /// ```yaml
+    /// type: oil_pump
+    /// fidelity: displacement
+    /// displacement: 12 cm3
+    /// circuit_conductance: 8e-12 m3
+    /// slip_coefficient: 1e-6
+    /// viscous_drag_coefficient: 2e4
+    /// friction_coefficient: 0.05
+    /// relief_cracking_pressure: 4 bar
+    /// relief_rate: 20 l/min/bar
+    /// ```
     #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
     #[serde(deny_unknown_fields)]
     pub struct OilPumpSpec {
-        /// k1,oil of 002 eqs 24-25 (> 0), for n in rev/s, mu in mPa.s, pressure in kPa, power
-        /// in W. 002 table 5 (1.6 l diesel): 1.700583.
-        pub k1: f64,
-        /// k2,oil of 002 eq 25 (> 0), same units. 002 table 5: 8.07e-3.
-        pub k2: f64,
-        /// k3,oil of 002 eq 25, the viscosity exponent of the pump pressure (>= 0). 002 table 5:
-        /// 0.64.
-        pub k3: f64,
-        /// Relief valve setting: the most pressure the pump delivers (dP_oil,max of eq 24), > 0.
-        pub relief_pressure: Pressure,
+        /// Model fidelity: `correlation` (002 eqs 24-25, the default) or `displacement` (a
+        /// positive-displacement pump on a laminar oil circuit with a relief valve).
+        #[serde(default, skip_serializing_if = "Fidelity::is_default")]
+        pub fidelity: Fidelity,
+        /// `correlation`: k1,oil of 002 eqs 24-25 (> 0), for n in rev/s, mu in mPa.s, pressure
+        /// in kPa, power in W. 002 table 5 (1.6 l diesel): 1.700583.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k1: Option<f64>,
+        /// `correlation`: k2,oil of 002 eq 25 (> 0), same units. 002 table 5: 8.07e-3.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k2: Option<f64>,
+        /// `correlation`: k3,oil of 002 eq 25, the viscosity exponent of the pump pressure
+        /// (>= 0). 002 table 5: 0.64.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k3: Option<f64>,
+        /// `correlation`: relief valve setting, the most pressure the pump delivers (dP_oil,max
+        /// of eq 24), > 0.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_pressure: Option<Pressure>,
+        /// `displacement`: displacement per pump revolution V_d (> 0), `12 cm3`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub displacement: Option<Volume>,
+        /// `displacement`: conductance G of the oil circuit (> 0, m3): the consumers' flow is
+        /// `G dp / mu` (laminar orifices and bearing clearances).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub circuit_conductance: Option<Volume>,
+        /// `displacement`: laminar slip coefficient C_s (>= 0) of Merritt ch. 4: slip flow
+        /// `C_s V_d dp / (2 pi mu)`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub slip_coefficient: Option<f64>,
+        /// `displacement`: viscous drag coefficient C_d (>= 0) of Merritt ch. 4: drag torque
+        /// `C_d mu V_d n`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub viscous_drag_coefficient: Option<f64>,
+        /// `displacement`: Coulomb friction coefficient C_f (>= 0) of Merritt ch. 4: friction
+        /// torque `C_f V_d dp / (2 pi)`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub friction_coefficient: Option<f64>,
+        /// `displacement`: gallery pressure at which the relief valve cracks open (> 0).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_cracking_pressure: Option<Pressure>,
+        /// `displacement`: relief valve rate k_r (> 0): its flow per pressure above cracking
+        /// (`20 l/min/bar`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_rate: Option<FlowPerPressure>,
         /// Pump speed / crank speed (> 0). Default 1: 002's coefficients are fitted against
         /// engine speed.
         #[serde(default = "one")]
@@ -225,40 +316,158 @@ pub mod oil_pump {
         outputs {
             friction_power: like(FRICTION_POWER),
             drag_torque: like(DRAG_TORQUE),
-            pump_pressure: diagnostic(Quantity::Pressure, "delivery pressure: rising as n^2 mu^k3, capped at relief_pressure"),
-            relief_open: diagnostic(Quantity::Dimensionless, "1 while the relief valve is open (pressure at its setting), else 0"),
+            pump_pressure: diagnostic(Quantity::Pressure, "delivery pressure: correlation, rising as n^2 mu^k3, capped at relief_pressure; displacement, the gallery pressure of the flow balance"),
+            relief_open: diagnostic(Quantity::Dimensionless, "1 while the relief valve is open (correlation: pressure at its setting; displacement: above cracking), else 0"),
             equivalent_flow: diagnostic(Quantity::VolumeFlow, "pump shaft power / pump_pressure: the delivered flow divided by the pump efficiency"),
             oil_viscosity: diagnostic(Quantity::Viscosity, "low-shear dynamic viscosity of the oil (mu)"),
             pump_speed: like(PUMP_SPEED),
+            delivered_flow: diagnostic(Quantity::VolumeFlow, "displacement: flow delivered to the circuit, V_d n less slip (0 at correlation, which models no flow)"),
+            relief_flow: diagnostic(Quantity::VolumeFlow, "displacement: flow through the relief valve (0 at correlation, which models no flow)"),
         }
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = driven::block_type(
-        "oil_pump",
-        "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
-        "002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
-        PORTS,
-        "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
-        driven::schema::<OilPumpSpec>,
-    );
+    pub const TYPE: BlockType = BlockType {
+        fidelities: &["correlation", "displacement"],
+        ..driven::block_type(
+            "oil_pump",
+            "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
+            "correlation: 002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps); \
+             displacement: Wilson's slip model of positive-displacement pumps (Merritt, Hydraulic Control \
+             Systems, ch. 4) on a laminar circuit with a relief valve",
+            PORTS,
+            "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
+            driven::schema::<OilPumpSpec>,
+        )
+    };
+
+    /// The parameters of each fidelity, for the checks that none of the other's is given.
+    const CORRELATION_PARAMS: [&str; 4] = ["k1", "k2", "k3", "relief_pressure"];
+    const DISPLACEMENT_PARAMS: [&str; 7] = [
+        "displacement",
+        "circuit_conductance",
+        "slip_coefficient",
+        "viscous_drag_coefficient",
+        "friction_coefficient",
+        "relief_cracking_pressure",
+        "relief_rate",
+    ];
+
+    /// A parameter the fidelity requires: an error naming it when missing.
+    fn required<T: Copy>(param: &str, value: Option<T>, fidelity: Fidelity, valid: &str) -> Result<T, BuildError> {
+        value.ok_or_else(|| {
+            BuildError::param(param, format!("missing: fidelity {} requires {param}", fidelity.name())).valid(valid)
+        })
+    }
+
+    /// A coefficient >= 0 of the displacement fidelity.
+    fn coefficient(param: &str, value: Option<f64>, valid: &str) -> Result<f64, BuildError> {
+        let value = required(param, value, Fidelity::Displacement, valid)?;
+        require_non_negative(param, value).map_err(|e| e.valid(valid))
+    }
+
+    impl OilPumpSpec {
+        /// Which parameters are given, in the order of [`CORRELATION_PARAMS`] and
+        /// [`DISPLACEMENT_PARAMS`].
+        fn given(&self) -> ([bool; 4], [bool; 7]) {
+            (
+                [self.k1.is_some(), self.k2.is_some(), self.k3.is_some(), self.relief_pressure.is_some()],
+                [
+                    self.displacement.is_some(),
+                    self.circuit_conductance.is_some(),
+                    self.slip_coefficient.is_some(),
+                    self.viscous_drag_coefficient.is_some(),
+                    self.friction_coefficient.is_some(),
+                    self.relief_cracking_pressure.is_some(),
+                    self.relief_rate.is_some(),
+                ],
+            )
+        }
+
+        /// An error naming the first parameter of the other fidelity that is given.
+        fn reject_other_fidelity(&self) -> Result<(), BuildError> {
+            let (correlation, displacement) = self.given();
+            let (names, given, other): (&[&str], &[bool], Fidelity) = match self.fidelity {
+                Fidelity::Correlation => (&DISPLACEMENT_PARAMS, &displacement, Fidelity::Displacement),
+                Fidelity::Displacement => (&CORRELATION_PARAMS, &correlation, Fidelity::Correlation),
+            };
+            match names.iter().zip(given).find(|(_, g)| **g) {
+                Some((name, _)) => Err(BuildError::param(
+                    name,
+                    format!("{name} is a parameter of fidelity {}, not of {}", other.name(), self.fidelity.name()),
+                )
+                .valid(format!("`fidelity: {}` to use it, or remove it", other.name()))),
+                None => Ok(()),
+            }
+        }
+
+        fn build_correlation(&self) -> Result<Model, BuildError> {
+            let f = Fidelity::Correlation;
+            let k1 = require_positive("k1", required("k1", self.k1, f, "k1 > 0 (002 table 5: 1.700583)")?)?;
+            let k2 = require_positive("k2", required("k2", self.k2, f, "k2 > 0 (002 table 5: 8.07e-3)")?)?;
+            let k3 = required("k3", self.k3, f, "the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)")?;
+            if !(k3.is_finite() && k3 >= 0.0) {
+                return Err(BuildError::param("k3", format!("must be a number >= 0, got {k3}"))
+                    .valid("the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)"));
+            }
+            let relief = required("relief_pressure", self.relief_pressure, f, "a pressure > 0 (`4.5 bar`)")?;
+            let relief_pressure = require_positive("relief_pressure", relief.si())?;
+            Ok(Model::Correlation { coefficients: OilPumpCoefficients { k1, k2, k3 }, relief_pressure })
+        }
+
+        fn build_displacement(&self) -> Result<Model, BuildError> {
+            let f = Fidelity::Displacement;
+            let positive = |param: &str, value: Option<f64>, valid: &str| -> Result<f64, BuildError> {
+                let value = required(param, value, f, valid)?;
+                require_positive(param, value).map_err(|e| e.valid(valid))
+            };
+            let displacement =
+                positive("displacement", self.displacement.map(Volume::si), "a volume per revolution > 0 (`12 cm3`)")?;
+            let conductance = positive(
+                "circuit_conductance",
+                self.circuit_conductance.map(Volume::si),
+                "a conductance > 0 in m3 (consumer flow x viscosity / pressure, `8e-12 m3`)",
+            )?;
+            let slip_coefficient =
+                coefficient("slip_coefficient", self.slip_coefficient, "Merritt's laminar slip coefficient C_s >= 0")?;
+            let viscous_drag_coefficient = coefficient(
+                "viscous_drag_coefficient",
+                self.viscous_drag_coefficient,
+                "Merritt's viscous drag coefficient C_d >= 0",
+            )?;
+            let friction_coefficient = coefficient(
+                "friction_coefficient",
+                self.friction_coefficient,
+                "Merritt's Coulomb friction coefficient C_f >= 0",
+            )?;
+            let relief_cracking_pressure = positive(
+                "relief_cracking_pressure",
+                self.relief_cracking_pressure.map(Pressure::si),
+                "a pressure > 0 (`4 bar`)",
+            )?;
+            let relief_rate = positive(
+                "relief_rate",
+                self.relief_rate.map(FlowPerPressure::si),
+                "a flow per pressure > 0 (`20 l/min/bar`)",
+            )?;
+            Ok(Model::Displacement {
+                pump: DisplacementPump { displacement, slip_coefficient, viscous_drag_coefficient, friction_coefficient },
+                circuit: OilCircuit { conductance, relief_cracking_pressure, relief_rate },
+            })
+        }
+    }
 
     #[typetag::serde(name = "oil_pump")]
     impl BlockSpec for OilPumpSpec {
         fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
-            let k1 = require_positive("k1", self.k1)?;
-            let k2 = require_positive("k2", self.k2)?;
-            if !(self.k3.is_finite() && self.k3 >= 0.0) {
-                return Err(BuildError::param("k3", format!("must be a number >= 0, got {}", self.k3))
-                    .valid("the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)"));
-            }
-            let relief_pressure = require_positive("relief_pressure", self.relief_pressure.si())?;
+            self.reject_other_fidelity()?;
+            let model = match self.fidelity {
+                Fidelity::Correlation => self.build_correlation()?,
+                Fidelity::Displacement => self.build_displacement()?,
+            };
             let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
             let oil = ctx.oil("oil", &self.oil)?;
-            Ok(Driven::boxed(
-                drive,
-                OilPump { coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 }, relief_pressure, oil },
-            ))
+            Ok(Driven::boxed(drive, OilPump { model, oil }))
         }
 
         fn oil_ref(&self) -> Option<&str> {
@@ -266,10 +475,16 @@ pub mod oil_pump {
         }
     }
 
+    /// The fidelity's model of the built oil pump.
+    #[derive(Clone, Copy, Debug)]
+    enum Model {
+        Correlation { coefficients: OilPumpCoefficients, relief_pressure: f64 },
+        Displacement { pump: DisplacementPump, circuit: OilCircuit },
+    }
+
     /// The shaft-power model of the built oil pump.
     pub(super) struct OilPump {
-        coefficients: OilPumpCoefficients,
-        relief_pressure: f64,
+        model: Model,
         oil: Arc<Oil>,
     }
 
@@ -291,13 +506,24 @@ pub mod oil_pump {
                     self.oil.name
                 )));
             }
-            let point = pumps::oil_pump(&self.coefficients, shaft.speed, viscosity, self.relief_pressure);
-            let equivalent_flow = if point.pressure > 0.0 { point.power / point.pressure } else { 0.0 };
-            shaft.set(OUT.pump_pressure, point.pressure);
-            shaft.set(OUT.relief_open, if point.relief_open { 1.0 } else { 0.0 });
+            let (pressure, power, relief_open, delivered_flow, relief_flow) = match &self.model {
+                Model::Correlation { coefficients, relief_pressure } => {
+                    let point = pumps::oil_pump(coefficients, shaft.speed, viscosity, *relief_pressure);
+                    (point.pressure, point.power, point.relief_open, 0.0, 0.0)
+                }
+                Model::Displacement { pump, circuit } => {
+                    let point = pumps::displacement_pump(pump, circuit, shaft.speed, viscosity);
+                    (point.pressure, point.power, point.relief_open, point.delivered_flow, point.relief_flow)
+                }
+            };
+            let equivalent_flow = if pressure > 0.0 { power / pressure } else { 0.0 };
+            shaft.set(OUT.pump_pressure, pressure);
+            shaft.set(OUT.relief_open, if relief_open { 1.0 } else { 0.0 });
             shaft.set(OUT.equivalent_flow, equivalent_flow);
             shaft.set(OUT.oil_viscosity, viscosity);
-            Ok(point.power)
+            shaft.set(OUT.delivered_flow, delivered_flow);
+            shaft.set(OUT.relief_flow, relief_flow);
+            Ok(power)
         }
     }
 }
