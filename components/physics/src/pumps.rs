@@ -240,9 +240,8 @@ pub fn displacement_pump(
     let consumer_flow = circuit.conductance * pressure / viscosity;
     let relief_flow =
         if relief_open { circuit.relief_rate * (pressure - circuit.relief_cracking_pressure) } else { 0.0 };
-    let torque = d * pressure
-        + pump.viscous_drag_coefficient * d * viscosity * omega
-        + pump.friction_coefficient * d * pressure;
+    let torque =
+        d * pressure + pump.viscous_drag_coefficient * d * viscosity * omega + pump.friction_coefficient * d * pressure;
     DisplacementPumpPoint {
         pressure,
         theoretical_flow,

@@ -178,7 +178,7 @@ pub mod oil_pump {
 
     use super::{CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
     use crate::block::{
-        require_non_negative, require_positive, show, Block, BlockError, BlockSpec, BlockType, BuildContext,
+        require_non_negative, require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext,
         BuildError, Quantity,
     };
     use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad};
@@ -1162,5 +1162,220 @@ mod tests {
         // A loss at a standing crankshaft cannot be referred to it; NaN speed is an error.
         let mut pump = pump(common_rail_pump::TYPE.example).build();
         assert!(evaluate_at(pump.as_mut(), at_load(EngineMode::Motored, 1.0), &[f64::NAN, f64::NAN]).is_err());
+    }
+
+    /// The displacement fidelity with ASSUMED parameters of a 1.6 l engine's gerotor pump:
+    /// 12 cm3/rev at crank speed; a circuit passing 24 l/min at 4 bar in 10 mPa.s oil (G =
+    /// 4e-4 m3/s x 0.01 Pa.s / 4e5 Pa = 1e-11 m3); C_s = 1e-6 (84 % volumetric efficiency at
+    /// 2000 rpm, 4 bar, 12 mPa.s); C_d = 1e4; C_f = 0.05; relief cracking at 4 bar, 20 l/min/bar.
+    const DISPLACEMENT: &str = "type: oil_pump\nfidelity: displacement\ndisplacement: 12 cm3\n\
+                                circuit_conductance: 1e-11 m3\nslip_coefficient: 1e-6\n\
+                                viscous_drag_coefficient: 1e4\nfriction_coefficient: 0.05\n\
+                                relief_cracking_pressure: 4 bar\nrelief_rate: 20 l/min/bar\n";
+
+    /// The closed forms of the displacement fidelity, written out here from the physics: the
+    /// pressure of the flow balance (relief closed or open) and the shaft torque.
+    struct Closed {
+        d: f64,
+        g: f64,
+        cs: f64,
+        cd: f64,
+        cf: f64,
+        crack: f64,
+        kr: f64,
+    }
+
+    const CLOSED: Closed = Closed {
+        d: 12e-6 / (2.0 * std::f64::consts::PI),
+        g: 1e-11,
+        cs: 1e-6,
+        cd: 1e4,
+        cf: 0.05,
+        crack: 4e5,
+        kr: 20e-3 / 60.0 / 1e5,
+    };
+
+    impl Closed {
+        fn theoretical_flow(&self, omega: f64) -> f64 {
+            self.d * omega
+        }
+        /// `Q_th mu / (G + C_s V_d / (2 pi))`, the gallery pressure while the relief is closed.
+        fn closed_pressure(&self, omega: f64, mu: f64) -> f64 {
+            self.theoretical_flow(omega) * mu / (self.g + self.cs * self.d)
+        }
+        fn torque(&self, omega: f64, mu: f64, dp: f64) -> f64 {
+            self.d * dp + self.cd * self.d * mu * omega + self.cf * self.d * dp
+        }
+    }
+
+    #[test]
+    fn displacement_pressure_below_cracking_is_the_closed_form() {
+        let mut block = pump(DISPLACEMENT).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // 1000 rpm, 10 mPa.s: Q_th = 12 cm3 x 16.667 rev/s = 2e-4 m3/s; C_s V_d / (2 pi) =
+        // 1.909859e-12 m3; dp = 2e-4 x 0.01 / 1.1909859e-11 = 1.679281e5 Pa, below 4 bar.
+        let w = rpm(1000.0);
+        let v = evaluate_at(block.as_mut(), op, &[w, f64::NAN]).unwrap();
+        check_energy(&v, &OIL, w);
+        let dp = v.get(oil_pump::OUT.pump_pressure);
+        let expected = CLOSED.closed_pressure(w, 0.01);
+        assert!(rel(expected, 1.679281e5) < 1e-6, "{expected}");
+        // Measured: 0 (the block and this closed form round alike); 2 ulps allowed.
+        assert!(rel(dp, expected) < 5e-16, "{dp} vs {expected}: {:e}", rel(dp, expected));
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 0.0);
+        assert_eq!(v.get(oil_pump::OUT.relief_flow), 0.0);
+        // Delivered = consumed: Q_th - C_s D dp / mu = G dp / mu.
+        let delivered = v.get(oil_pump::OUT.delivered_flow);
+        assert!(rel(delivered, CLOSED.g * dp / 0.01) < 5e-16, "{:e}", rel(delivered, CLOSED.g * dp / 0.01));
+        assert!(rel(delivered, CLOSED.theoretical_flow(w) - CLOSED.cs * CLOSED.d * dp / 0.01) < 5e-16);
+        // At rest: no flow, no pressure, no power.
+        let v = evaluate_at(block.as_mut(), op, &[0.0, f64::NAN]).unwrap();
+        assert_eq!((v.get(oil_pump::OUT.pump_pressure), v.get(oil_pump::OUT.friction_power)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn displacement_with_the_relief_open_conserves_flow() {
+        let mut block = pump(DISPLACEMENT).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // 4000 rpm, 10 mPa.s: the closed circuit would need 6.72 bar, so the relief opens;
+        // dp = (Q_th + k_r p_crack) / ((G + C_s D) / mu + k_r).
+        let w = rpm(4000.0);
+        let v = evaluate_at(block.as_mut(), op, &[w, f64::NAN]).unwrap();
+        check_energy(&v, &OIL, w);
+        assert!(CLOSED.closed_pressure(w, 0.01) > 6.7e5);
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 1.0);
+        let dp = v.get(oil_pump::OUT.pump_pressure);
+        let qth = CLOSED.theoretical_flow(w);
+        let expected = (qth + CLOSED.kr * CLOSED.crack) / ((CLOSED.g + CLOSED.cs * CLOSED.d) / 0.01 + CLOSED.kr);
+        assert!(rel(dp, expected) < 5e-16, "{dp} vs {expected}");
+        // (8e-4 + 3.3333e-9 x 4e5) / (1.1909859e-11 / 0.01 + 3.3333e-9) = 4.71526e5 Pa.
+        assert!(rel(dp, 4.71526e5) < 1e-5, "{dp}");
+        let (delivered, relief) = (v.get(oil_pump::OUT.delivered_flow), v.get(oil_pump::OUT.relief_flow));
+        // Measured: relief 1.1e-16, balance 4.1e-16, delivered 4.6e-16.
+        assert!(rel(relief, CLOSED.kr * (dp - CLOSED.crack)) < 5e-16);
+        let slip = CLOSED.cs * CLOSED.d * dp / 0.01;
+        let consumed = CLOSED.g * dp / 0.01;
+        // Q_th - Q_s = Q_c + Q_relief.
+        let balance = (qth - slip - (consumed + relief)).abs() / qth;
+        assert!(balance < 1.5e-15, "{balance:e}");
+        assert!(rel(delivered, consumed + relief) < 1.5e-15, "{:e}", rel(delivered, consumed + relief));
+        // The pressure is continuous where the relief cracks: just below and above the speed
+        // at which the closed pressure is 4 bar.
+        let cracking = CLOSED.crack * (CLOSED.g + CLOSED.cs * CLOSED.d) / (0.01 * CLOSED.d);
+        let below = evaluate_at(block.as_mut(), op, &[cracking * (1.0 - 1e-9), f64::NAN]).unwrap();
+        let above = evaluate_at(block.as_mut(), op, &[cracking * (1.0 + 1e-9), f64::NAN]).unwrap();
+        assert_eq!((below.get(oil_pump::OUT.relief_open), above.get(oil_pump::OUT.relief_open)), (0.0, 1.0));
+        assert!(rel(below.get(oil_pump::OUT.pump_pressure), above.get(oil_pump::OUT.pump_pressure)) < 1e-8);
+    }
+
+    #[test]
+    fn displacement_shaft_power_is_torque_times_speed() {
+        // Through a 0.9 drive at 1.2 x crank speed, hot (10 mPa.s) below and above cracking.
+        let yaml = format!("{DISPLACEMENT}drive_ratio: 1.2\ndrive_efficiency: 0.9\n");
+        let mut block = pump(&yaml).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        for crank in [rpm(800.0), rpm(3000.0)] {
+            let v = evaluate_at(block.as_mut(), op, &[crank, f64::NAN]).unwrap();
+            check_energy(&v, &OIL, crank);
+            let w = 1.2 * crank;
+            assert!(rel(v.get(oil_pump::OUT.pump_speed), w) < 1e-15);
+            let dp = v.get(oil_pump::OUT.pump_pressure);
+            let power = CLOSED.torque(w, 0.01, dp) * w;
+            let got = v.get(oil_pump::OUT.friction_power) * 0.9;
+            // Measured: 0 for both; 2 ulps allowed (the drive divides by 0.9).
+            assert!(rel(got, power) < 5e-16, "{got} vs {power}: {:e}", rel(got, power));
+            assert!(rel(v.get(oil_pump::OUT.equivalent_flow), power / dp) < 5e-16);
+        }
+    }
+
+    #[test]
+    fn displacement_takes_more_power_in_cold_oil() {
+        let grade = oil::grade("SAE 15W-40").unwrap();
+        let mut block = TestBuild::new(DISPLACEMENT).oil("oil", grade.clone()).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // Measured (mu 256.4 mPa.s at 20 degC, 15.01 mPa.s at 90 degC):
+        //   800 rpm: 108.6 W at 4.418 bar cold, 35.9 W at 2.016 bar hot;
+        //  2000 rpm: 430.2 W at 5.129 bar cold, 189.0 W at 4.200 bar hot;
+        //  4000 rpm: 1389.4 W at 6.312 bar cold, 484.5 W at 5.169 bar hot.
+        for speed in [800.0, 2000.0, 4000.0] {
+            let cold = evaluate_at(block.as_mut(), op, &[rpm(speed), 293.15]).unwrap();
+            let hot = evaluate_at(block.as_mut(), op, &[rpm(speed), 363.15]).unwrap();
+            let (pc, ph) = (cold.get(oil_pump::OUT.friction_power), hot.get(oil_pump::OUT.friction_power));
+            let (dc, dh) = (cold.get(oil_pump::OUT.pump_pressure), hot.get(oil_pump::OUT.pump_pressure));
+            assert!(pc > ph, "{speed} rpm: cold {pc} W, hot {ph} W");
+            assert!(dc > dh, "{speed} rpm: cold {dc} Pa, hot {dh} Pa");
+            // Cold oil opens the relief valve at every speed.
+            assert_eq!(cold.get(oil_pump::OUT.relief_open), 1.0);
+        }
+        // The correlation fidelity goes the other way (the issue's complaint).
+        let mut correlation = TestBuild::new(OIL_PUMP).oil("oil", grade).build();
+        let cold = evaluate_at(correlation.as_mut(), op, &[rpm(2000.0), 293.15]).unwrap();
+        let hot = evaluate_at(correlation.as_mut(), op, &[rpm(2000.0), 363.15]).unwrap();
+        assert!(cold.get(oil_pump::OUT.friction_power) < hot.get(oil_pump::OUT.friction_power));
+    }
+
+    #[test]
+    fn displacement_example_builds_and_round_trips() {
+        let op = at_load(EngineMode::Fired, 1.0);
+        check_catalogue(&oil_pump::TYPE, &OIL, &pump(DISPLACEMENT), op);
+        assert_eq!(oil_pump::TYPE.fidelities, &["correlation", "displacement"]);
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(DISPLACEMENT).unwrap();
+        let printed = serde_yaml::to_string(&spec).unwrap();
+        assert!(printed.starts_with("type: oil_pump\nfidelity: displacement\n"), "{printed}");
+        assert!(!printed.contains("k1"), "{printed}");
+        let again: Box<dyn BlockSpec> = serde_yaml::from_str(&printed).unwrap();
+        assert_eq!(serde_yaml::to_string(&again).unwrap(), printed);
+        let mut a = pump(DISPLACEMENT).build();
+        let mut b = pump(&printed).build();
+        let w = rpm(2500.0);
+        let (va, vb) = (
+            evaluate_at(a.as_mut(), op, &[w, f64::NAN]).unwrap(),
+            evaluate_at(b.as_mut(), op, &[w, f64::NAN]).unwrap(),
+        );
+        assert_eq!(va.values(), vb.values());
+        // The default fidelity prints no `fidelity:` and none of the displacement parameters.
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(OIL_PUMP).unwrap();
+        let printed = serde_yaml::to_string(&spec).unwrap();
+        assert!(!printed.contains("fidelity") && !printed.contains("displacement"), "{printed}");
+        // The correlation reports no flows.
+        let mut c = pump(OIL_PUMP).build();
+        let v = evaluate_at(c.as_mut(), op, &[w, f64::NAN]).unwrap();
+        assert_eq!((v.get(oil_pump::OUT.delivered_flow), v.get(oil_pump::OUT.relief_flow)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn displacement_bad_parameters_name_the_parameter() {
+        let cases: [(&str, &str, &str); 9] = [
+            ("displacement: 12 cm3", "displacement: 0 cm3", "displacement"),
+            ("circuit_conductance: 1e-11 m3", "circuit_conductance: -1e-11 m3", "circuit_conductance"),
+            ("slip_coefficient: 1e-6", "slip_coefficient: -1e-6", "slip_coefficient"),
+            ("viscous_drag_coefficient: 1e4", "viscous_drag_coefficient: -1", "viscous_drag_coefficient"),
+            ("friction_coefficient: 0.05", "friction_coefficient: -0.05", "friction_coefficient"),
+            ("relief_cracking_pressure: 4 bar", "relief_cracking_pressure: 0 bar", "relief_cracking_pressure"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 0 l/min/bar", "relief_rate"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 20 l/min/bar\ndrive_ratio: -1", "drive_ratio"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 20 l/min/bar\nk1: 1.7", "k1"),
+        ];
+        for (from, to, param) in cases {
+            assert!(DISPLACEMENT.contains(from), "{from}");
+            let e = build_err(&DISPLACEMENT.replace(from, to));
+            assert_eq!(e.param.as_deref(), Some(param), "{to}: {e:?}");
+            assert!(e.valid.is_some(), "{to}: {e:?}");
+        }
+        // Each parameter is required by the fidelity.
+        for line in DISPLACEMENT.lines().skip(2) {
+            let param = line.split(':').next().unwrap();
+            let e = build_err(&DISPLACEMENT.replace(&format!("{line}\n"), ""));
+            assert_eq!(e.param.as_deref(), Some(param), "{e:?}");
+            assert!(e.message.contains("requires"), "{e:?}");
+        }
+        // And the correlation's own: k1 missing, or a displacement parameter given to it.
+        let e = build_err(&OIL_PUMP.replace("k1: 1.700583\n", ""));
+        assert_eq!(e.param.as_deref(), Some("k1"));
+        let e = build_err(&format!("{OIL_PUMP}displacement: 12 cm3\n"));
+        assert_eq!(e.param.as_deref(), Some("displacement"));
+        assert!(e.message.contains("fidelity displacement"), "{e:?}");
+        // A relief rate of the wrong dimension is a unit error.
+        assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>(&DISPLACEMENT.replace("20 l/min/bar", "20 bar")).is_err());
     }
 }
