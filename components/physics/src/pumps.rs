@@ -44,6 +44,15 @@
 //! pressure provided by the pump is not the maximum pressure" without writing the pressure;
 //! reading `p(n)` out of it is ours.
 //!
+//! # The displacement oil pump
+//!
+//! [`displacement_pump`] is the physical alternative to eqs 24-25: Wilson's slip model of a
+//! positive-displacement pump (W. E. Wilson 1950, in the form and with the coefficient names of
+//! Merritt, *Hydraulic Control Systems*, ch. 4: `C_s` laminar slip, `C_d` viscous drag, `C_f`
+//! Coulomb friction) delivering into one laminar circuit conductance with a linear relief
+//! valve, solved in closed form. Its gallery pressure and power rise with viscosity, as a real
+//! gear, gerotor or vane pump's do in cold oil.
+//!
 //! # The common-rail pump (004 eq 19)
 //!
 //! `P_inj = 85.76e-3 omega p_rail` with `omega` the crankshaft speed in rad/s, `p_rail` in MPa
@@ -378,6 +387,36 @@ mod tests {
         assert!(rel(b.power, 8.0 * a.power) < 1e-12);
         // Speed sign does not matter.
         assert_eq!(oil_pump(&k, -rpm(1500.0), 0.01, relief), oil_pump(&k, rpm(1500.0), 0.01, relief));
+    }
+
+    #[test]
+    fn displacement_pump_balances_its_flows_in_closed_form() {
+        // 12 cm3/rev, G = 1e-11 m3, C_s = 1e-6, C_d = 1e4, C_f = 0.05, 4 bar, 20 l/min/bar.
+        let pump = DisplacementPump {
+            displacement: 12e-6,
+            slip_coefficient: 1e-6,
+            viscous_drag_coefficient: 1e4,
+            friction_coefficient: 0.05,
+        };
+        let circuit = OilCircuit { conductance: 1e-11, relief_cracking_pressure: 4e5, relief_rate: 20e-3 / 60.0 / 1e5 };
+        // 1000 rpm, 10 mPa.s: dp = 2e-4 x 0.01 / (1e-11 + 1.909859e-12) = 1.679281e5 Pa, closed.
+        let p = displacement_pump(&pump, &circuit, rpm(1000.0), 0.01);
+        assert!(!p.relief_open && rel(p.pressure, 1.679281e5) < 1e-6, "{p:?}");
+        assert!(rel(p.theoretical_flow, 2e-4) < 1e-15);
+        assert!(rel(p.delivered_flow, p.consumer_flow) < 5e-16 && p.relief_flow == 0.0, "{p:?}");
+        // 4000 rpm: relief open; every flow accounted for.
+        let p = displacement_pump(&pump, &circuit, rpm(4000.0), 0.01);
+        assert!(p.relief_open && p.pressure > 4e5, "{p:?}");
+        let balance = (p.theoretical_flow - p.slip_flow - p.consumer_flow - p.relief_flow).abs() / p.theoretical_flow;
+        assert!(balance < 1.5e-15, "{balance:e}");
+        assert_eq!(p.power, p.torque * rpm(4000.0));
+        // Speed sign does not matter; at rest nothing flows and no power is taken.
+        assert_eq!(displacement_pump(&pump, &circuit, -rpm(4000.0), 0.01), p);
+        let rest = displacement_pump(&pump, &circuit, 0.0, 0.01);
+        assert_eq!((rest.pressure, rest.power, rest.delivered_flow), (0.0, 0.0, 0.0));
+        // Thicker oil: more pressure and more power.
+        let thick = displacement_pump(&pump, &circuit, rpm(4000.0), 0.1);
+        assert!(thick.pressure > p.pressure && thick.power > p.power);
     }
 
     #[test]

@@ -240,9 +240,9 @@ pub mod oil_pump {
     /// type: oil_pump
     /// fidelity: displacement
     /// displacement: 12 cm3
-    /// circuit_conductance: 8e-12 m3
+    /// circuit_conductance: 1e-11 m3
     /// slip_coefficient: 1e-6
-    /// viscous_drag_coefficient: 2e4
+    /// viscous_drag_coefficient: 1e4
     /// friction_coefficient: 0.05
     /// relief_cracking_pressure: 4 bar
     /// relief_rate: 20 l/min/bar
@@ -426,7 +426,7 @@ pub mod oil_pump {
             let conductance = positive(
                 "circuit_conductance",
                 self.circuit_conductance.map(Volume::si),
-                "a conductance > 0 in m3 (consumer flow x viscosity / pressure, `8e-12 m3`)",
+                "a conductance > 0 in m3 (consumer flow x viscosity / pressure, `1e-11 m3`)",
             )?;
             let slip_coefficient =
                 coefficient("slip_coefficient", self.slip_coefficient, "Merritt's laminar slip coefficient C_s >= 0")?;
