@@ -1,5 +1,6 @@
-//! Engine pump blocks, driven from the crankshaft: `oil_pump` (002 eqs 24-25 with a relief
-//! valve), `coolant_pump` (002 eq 27), `fuel_pump` (002 eq 26) and `common_rail_pump` (004 eq
+//! Engine pump blocks, driven from the crankshaft: `oil_pump` (fidelity `correlation`: 002 eqs
+//! 24-25 with a relief valve; fidelity `displacement`: Wilson's slip model on a laminar circuit
+//! with a relief valve, see [`oil_pump::OilPumpSpec`]), `coolant_pump` (002 eq 27), `fuel_pump` (002 eq 26) and `common_rail_pump` (004 eq
 //! 19). The physics and the units the correlations are evaluated in are in
 //! [`crate::physics::pumps`].
 //!
