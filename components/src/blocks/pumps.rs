@@ -1,5 +1,6 @@
-//! Engine pump blocks, driven from the crankshaft: `oil_pump` (002 eqs 24-25 with a relief
-//! valve), `coolant_pump` (002 eq 27), `fuel_pump` (002 eq 26) and `common_rail_pump` (004 eq
+//! Engine pump blocks, driven from the crankshaft: `oil_pump` (fidelity `correlation`: 002 eqs
+//! 24-25 with a relief valve; fidelity `displacement`: Wilson's slip model on a laminar circuit
+//! with a relief valve, see [`oil_pump::OilPumpSpec`]), `coolant_pump` (002 eq 27), `fuel_pump` (002 eq 26) and `common_rail_pump` (004 eq
 //! 19). The physics and the units the correlations are evaluated in are in
 //! [`crate::physics::pumps`].
 //!
@@ -168,7 +169,8 @@ const DRAG_TORQUE: PortDef = PortDef::output(
 const PUMP_SPEED: PortDef =
     PortDef::diagnostic("pump_speed", Quantity::AngularVelocity, "pump shaft speed, drive_ratio * crank_speed");
 
-/// The oil pump of 002 eqs 24-25 with a relief valve.
+/// The oil pump: 002 eqs 24-25 with a relief valve (fidelity `correlation`, the default) or a
+/// positive-displacement pump on a laminar oil circuit (fidelity `displacement`).
 pub mod oil_pump {
     use std::sync::Arc;
 
@@ -176,34 +178,124 @@ pub mod oil_pump {
     use serde::{Deserialize, Serialize};
 
     use super::{CRANK_SPEED, DRAG_TORQUE, FRICTION_POWER, PUMP_SPEED};
-    use crate::block::{require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext, BuildError, Quantity};
+    use crate::block::{
+        require_non_negative, require_positive, Block, BlockError, BlockSpec, BlockType, BuildContext,
+        BuildError, Quantity,
+    };
     use crate::blocks::driven::{self, one, Drive, Driven, DrivenPorts, Shaft, ShaftLoad};
     use crate::physics::oil::Oil;
-    use crate::physics::pumps::{self, OilPumpCoefficients};
-    use crate::units::{Pressure, Ratio};
+    use crate::physics::pumps::{self, DisplacementPump, OilCircuit, OilPumpCoefficients};
+    use crate::units::{FlowPerPressure, Pressure, Ratio, Volume};
 
     fn default_oil() -> String {
         "oil".to_string()
     }
 
-    /// An engine oil pump: 002 eqs 24-25. Below its relief setting the pressure rises as
-    /// `(k1 n)^2 (k2 mu / k1)^k3` and the power is eq 25; above, the relief valve holds the
+    /// How the oil pump is modelled. The ports are the same for both.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+    #[serde(rename_all = "snake_case")]
+    pub enum Fidelity {
+        /// 002 eqs 24-25 (`k1`, `k2`, `k3`, `relief_pressure`). As printed they divide by the
+        /// viscosity, so the pump takes less power in cold oil.
+        #[default]
+        Correlation,
+        /// A positive-displacement pump in Wilson's slip model (Merritt ch. 4) on one laminar
+        /// circuit conductance with a linear relief valve (`displacement`,
+        /// `circuit_conductance`, `slip_coefficient`, `viscous_drag_coefficient`,
+        /// `friction_coefficient`, `relief_cracking_pressure`, `relief_rate`): the gallery
+        /// pressure rises with viscosity, so the pump takes more power in cold oil.
+        Displacement,
+    }
+
+    impl Fidelity {
+        fn is_default(&self) -> bool {
+            *self == Fidelity::Correlation
+        }
+
+        fn name(self) -> &'static str {
+            match self {
+                Fidelity::Correlation => "correlation",
+                Fidelity::Displacement => "displacement",
+            }
+        }
+    }
+
+    /// An engine oil pump, at one of two fidelities.
+    ///
+    /// `correlation` (the default): 002 eqs 24-25. Below its relief setting the pressure rises
+    /// as `(k1 n)^2 (k2 mu / k1)^k3` and the power is eq 25; above, the relief valve holds the
     /// pressure and the power is eq 24, `k1 n dP_max / mu` (n the pump speed in rev/s, mu the
     /// oil's low-shear viscosity in mPa.s, pressures in kPa, power in W: the units are ASSUMED,
     /// see `crate::physics::pumps`).
+    ///
+    /// `displacement`: a gear, gerotor or vane pump in Wilson's slip model (W. E. Wilson 1950,
+    /// in the form of Merritt, *Hydraulic Control Systems*, ch. 4; see
+    /// [`crate::physics::pumps::displacement_pump`]): theoretical flow `V_d n`, laminar slip
+    /// `C_s V_d dp / (2 pi mu)`, torque `V_d dp / (2 pi) (1 + C_f) + C_d mu V_d n`. The circuit
+    /// on its delivery is one laminar conductance (`Q_c = G dp / mu`; the bearings' own feed
+    /// flows come later) with a relief valve opening linearly above its cracking pressure, and
+    /// the gallery pressure is the closed-form solution of the flow balance each evaluation.
+    /// Example:
+    ///
+    /// ```yaml
+    /// type: oil_pump
+    /// fidelity: displacement
+    /// displacement: 12 cm3
+    /// circuit_conductance: 1e-11 m3
+    /// slip_coefficient: 1e-6
+    /// viscous_drag_coefficient: 1e4
+    /// friction_coefficient: 0.05
+    /// relief_cracking_pressure: 4 bar
+    /// relief_rate: 20 l/min/bar
+    /// ```
     #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
     #[serde(deny_unknown_fields)]
     pub struct OilPumpSpec {
-        /// k1,oil of 002 eqs 24-25 (> 0), for n in rev/s, mu in mPa.s, pressure in kPa, power
-        /// in W. 002 table 5 (1.6 l diesel): 1.700583.
-        pub k1: f64,
-        /// k2,oil of 002 eq 25 (> 0), same units. 002 table 5: 8.07e-3.
-        pub k2: f64,
-        /// k3,oil of 002 eq 25, the viscosity exponent of the pump pressure (>= 0). 002 table 5:
-        /// 0.64.
-        pub k3: f64,
-        /// Relief valve setting: the most pressure the pump delivers (dP_oil,max of eq 24), > 0.
-        pub relief_pressure: Pressure,
+        /// Model fidelity: `correlation` (002 eqs 24-25, the default) or `displacement` (a
+        /// positive-displacement pump on a laminar oil circuit with a relief valve).
+        #[serde(default, skip_serializing_if = "Fidelity::is_default")]
+        pub fidelity: Fidelity,
+        /// `correlation`: k1,oil of 002 eqs 24-25 (> 0), for n in rev/s, mu in mPa.s, pressure
+        /// in kPa, power in W. 002 table 5 (1.6 l diesel): 1.700583.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k1: Option<f64>,
+        /// `correlation`: k2,oil of 002 eq 25 (> 0), same units. 002 table 5: 8.07e-3.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k2: Option<f64>,
+        /// `correlation`: k3,oil of 002 eq 25, the viscosity exponent of the pump pressure
+        /// (>= 0). 002 table 5: 0.64.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub k3: Option<f64>,
+        /// `correlation`: relief valve setting, the most pressure the pump delivers (dP_oil,max
+        /// of eq 24), > 0.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_pressure: Option<Pressure>,
+        /// `displacement`: displacement per pump revolution V_d (> 0), `12 cm3`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub displacement: Option<Volume>,
+        /// `displacement`: conductance G of the oil circuit (> 0, m3): the consumers' flow is
+        /// `G dp / mu` (laminar orifices and bearing clearances).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub circuit_conductance: Option<Volume>,
+        /// `displacement`: laminar slip coefficient C_s (>= 0) of Merritt ch. 4: slip flow
+        /// `C_s V_d dp / (2 pi mu)`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub slip_coefficient: Option<f64>,
+        /// `displacement`: viscous drag coefficient C_d (>= 0) of Merritt ch. 4: drag torque
+        /// `C_d mu V_d n`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub viscous_drag_coefficient: Option<f64>,
+        /// `displacement`: Coulomb friction coefficient C_f (>= 0) of Merritt ch. 4: friction
+        /// torque `C_f V_d dp / (2 pi)`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub friction_coefficient: Option<f64>,
+        /// `displacement`: gallery pressure at which the relief valve cracks open (> 0).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_cracking_pressure: Option<Pressure>,
+        /// `displacement`: relief valve rate k_r (> 0): its flow per pressure above cracking
+        /// (`20 l/min/bar`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub relief_rate: Option<FlowPerPressure>,
         /// Pump speed / crank speed (> 0). Default 1: 002's coefficients are fitted against
         /// engine speed.
         #[serde(default = "one")]
@@ -225,40 +317,158 @@ pub mod oil_pump {
         outputs {
             friction_power: like(FRICTION_POWER),
             drag_torque: like(DRAG_TORQUE),
-            pump_pressure: diagnostic(Quantity::Pressure, "delivery pressure: rising as n^2 mu^k3, capped at relief_pressure"),
-            relief_open: diagnostic(Quantity::Dimensionless, "1 while the relief valve is open (pressure at its setting), else 0"),
+            pump_pressure: diagnostic(Quantity::Pressure, "delivery pressure: correlation, rising as n^2 mu^k3, capped at relief_pressure; displacement, the gallery pressure of the flow balance"),
+            relief_open: diagnostic(Quantity::Dimensionless, "1 while the relief valve is open (correlation: pressure at its setting; displacement: above cracking), else 0"),
             equivalent_flow: diagnostic(Quantity::VolumeFlow, "pump shaft power / pump_pressure: the delivered flow divided by the pump efficiency"),
             oil_viscosity: diagnostic(Quantity::Viscosity, "low-shear dynamic viscosity of the oil (mu)"),
             pump_speed: like(PUMP_SPEED),
+            delivered_flow: diagnostic(Quantity::VolumeFlow, "displacement: flow delivered to the circuit, V_d n less slip (0 at correlation, which models no flow)"),
+            relief_flow: diagnostic(Quantity::VolumeFlow, "displacement: flow through the relief valve (0 at correlation, which models no flow)"),
         }
     }
 
     /// Catalogue entry.
-    pub const TYPE: BlockType = driven::block_type(
-        "oil_pump",
-        "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
-        "002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps)",
-        PORTS,
-        "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
-        driven::schema::<OilPumpSpec>,
-    );
+    pub const TYPE: BlockType = BlockType {
+        fidelities: &["correlation", "displacement"],
+        ..driven::block_type(
+            "oil_pump",
+            "Engine oil pump: pressure rising with speed up to a relief valve, drive power from the crankshaft",
+            "correlation: 002 eqs 24-25 (coefficients: 002 table 5; units ASSUMED, see physics::pumps); \
+             displacement: Wilson's slip model of positive-displacement pumps (Merritt, Hydraulic Control \
+             Systems, ch. 4) on a laminar circuit with a relief valve",
+            PORTS,
+            "type: oil_pump\nk1: 1.700583\nk2: 8.07e-3\nk3: 0.64\nrelief_pressure: 4.5 bar\n",
+            driven::schema::<OilPumpSpec>,
+        )
+    };
+
+    /// The parameters of each fidelity, for the checks that none of the other's is given.
+    const CORRELATION_PARAMS: [&str; 4] = ["k1", "k2", "k3", "relief_pressure"];
+    const DISPLACEMENT_PARAMS: [&str; 7] = [
+        "displacement",
+        "circuit_conductance",
+        "slip_coefficient",
+        "viscous_drag_coefficient",
+        "friction_coefficient",
+        "relief_cracking_pressure",
+        "relief_rate",
+    ];
+
+    /// A parameter the fidelity requires: an error naming it when missing.
+    fn required<T: Copy>(param: &str, value: Option<T>, fidelity: Fidelity, valid: &str) -> Result<T, BuildError> {
+        value.ok_or_else(|| {
+            BuildError::param(param, format!("missing: fidelity {} requires {param}", fidelity.name())).valid(valid)
+        })
+    }
+
+    /// A coefficient >= 0 of the displacement fidelity.
+    fn coefficient(param: &str, value: Option<f64>, valid: &str) -> Result<f64, BuildError> {
+        let value = required(param, value, Fidelity::Displacement, valid)?;
+        require_non_negative(param, value).map_err(|e| e.valid(valid))
+    }
+
+    impl OilPumpSpec {
+        /// Which parameters are given, in the order of [`CORRELATION_PARAMS`] and
+        /// [`DISPLACEMENT_PARAMS`].
+        fn given(&self) -> ([bool; 4], [bool; 7]) {
+            (
+                [self.k1.is_some(), self.k2.is_some(), self.k3.is_some(), self.relief_pressure.is_some()],
+                [
+                    self.displacement.is_some(),
+                    self.circuit_conductance.is_some(),
+                    self.slip_coefficient.is_some(),
+                    self.viscous_drag_coefficient.is_some(),
+                    self.friction_coefficient.is_some(),
+                    self.relief_cracking_pressure.is_some(),
+                    self.relief_rate.is_some(),
+                ],
+            )
+        }
+
+        /// An error naming the first parameter of the other fidelity that is given.
+        fn reject_other_fidelity(&self) -> Result<(), BuildError> {
+            let (correlation, displacement) = self.given();
+            let (names, given, other): (&[&str], &[bool], Fidelity) = match self.fidelity {
+                Fidelity::Correlation => (&DISPLACEMENT_PARAMS, &displacement, Fidelity::Displacement),
+                Fidelity::Displacement => (&CORRELATION_PARAMS, &correlation, Fidelity::Correlation),
+            };
+            match names.iter().zip(given).find(|(_, g)| **g) {
+                Some((name, _)) => Err(BuildError::param(
+                    name,
+                    format!("{name} is a parameter of fidelity {}, not of {}", other.name(), self.fidelity.name()),
+                )
+                .valid(format!("`fidelity: {}` to use it, or remove it", other.name()))),
+                None => Ok(()),
+            }
+        }
+
+        fn build_correlation(&self) -> Result<Model, BuildError> {
+            let f = Fidelity::Correlation;
+            let k1 = require_positive("k1", required("k1", self.k1, f, "k1 > 0 (002 table 5: 1.700583)")?)?;
+            let k2 = require_positive("k2", required("k2", self.k2, f, "k2 > 0 (002 table 5: 8.07e-3)")?)?;
+            let k3 = required("k3", self.k3, f, "the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)")?;
+            if !(k3.is_finite() && k3 >= 0.0) {
+                return Err(BuildError::param("k3", format!("must be a number >= 0, got {k3}"))
+                    .valid("the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)"));
+            }
+            let relief = required("relief_pressure", self.relief_pressure, f, "a pressure > 0 (`4.5 bar`)")?;
+            let relief_pressure = require_positive("relief_pressure", relief.si())?;
+            Ok(Model::Correlation { coefficients: OilPumpCoefficients { k1, k2, k3 }, relief_pressure })
+        }
+
+        fn build_displacement(&self) -> Result<Model, BuildError> {
+            let f = Fidelity::Displacement;
+            let positive = |param: &str, value: Option<f64>, valid: &str| -> Result<f64, BuildError> {
+                let value = required(param, value, f, valid)?;
+                require_positive(param, value).map_err(|e| e.valid(valid))
+            };
+            let displacement =
+                positive("displacement", self.displacement.map(Volume::si), "a volume per revolution > 0 (`12 cm3`)")?;
+            let conductance = positive(
+                "circuit_conductance",
+                self.circuit_conductance.map(Volume::si),
+                "a conductance > 0 in m3 (consumer flow x viscosity / pressure, `1e-11 m3`)",
+            )?;
+            let slip_coefficient =
+                coefficient("slip_coefficient", self.slip_coefficient, "Merritt's laminar slip coefficient C_s >= 0")?;
+            let viscous_drag_coefficient = coefficient(
+                "viscous_drag_coefficient",
+                self.viscous_drag_coefficient,
+                "Merritt's viscous drag coefficient C_d >= 0",
+            )?;
+            let friction_coefficient = coefficient(
+                "friction_coefficient",
+                self.friction_coefficient,
+                "Merritt's Coulomb friction coefficient C_f >= 0",
+            )?;
+            let relief_cracking_pressure = positive(
+                "relief_cracking_pressure",
+                self.relief_cracking_pressure.map(Pressure::si),
+                "a pressure > 0 (`4 bar`)",
+            )?;
+            let relief_rate = positive(
+                "relief_rate",
+                self.relief_rate.map(FlowPerPressure::si),
+                "a flow per pressure > 0 (`20 l/min/bar`)",
+            )?;
+            Ok(Model::Displacement {
+                pump: DisplacementPump { displacement, slip_coefficient, viscous_drag_coefficient, friction_coefficient },
+                circuit: OilCircuit { conductance, relief_cracking_pressure, relief_rate },
+            })
+        }
+    }
 
     #[typetag::serde(name = "oil_pump")]
     impl BlockSpec for OilPumpSpec {
         fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Block>, BuildError> {
-            let k1 = require_positive("k1", self.k1)?;
-            let k2 = require_positive("k2", self.k2)?;
-            if !(self.k3.is_finite() && self.k3 >= 0.0) {
-                return Err(BuildError::param("k3", format!("must be a number >= 0, got {}", self.k3))
-                    .valid("the viscosity exponent of 002 eq 25, >= 0 (table 5: 0.64)"));
-            }
-            let relief_pressure = require_positive("relief_pressure", self.relief_pressure.si())?;
+            self.reject_other_fidelity()?;
+            let model = match self.fidelity {
+                Fidelity::Correlation => self.build_correlation()?,
+                Fidelity::Displacement => self.build_displacement()?,
+            };
             let drive = Drive::new(self.drive_ratio, self.drive_efficiency)?;
             let oil = ctx.oil("oil", &self.oil)?;
-            Ok(Driven::boxed(
-                drive,
-                OilPump { coefficients: OilPumpCoefficients { k1, k2, k3: self.k3 }, relief_pressure, oil },
-            ))
+            Ok(Driven::boxed(drive, OilPump { model, oil }))
         }
 
         fn oil_ref(&self) -> Option<&str> {
@@ -266,10 +476,16 @@ pub mod oil_pump {
         }
     }
 
+    /// The fidelity's model of the built oil pump.
+    #[derive(Clone, Copy, Debug)]
+    enum Model {
+        Correlation { coefficients: OilPumpCoefficients, relief_pressure: f64 },
+        Displacement { pump: DisplacementPump, circuit: OilCircuit },
+    }
+
     /// The shaft-power model of the built oil pump.
     pub(super) struct OilPump {
-        coefficients: OilPumpCoefficients,
-        relief_pressure: f64,
+        model: Model,
         oil: Arc<Oil>,
     }
 
@@ -291,13 +507,24 @@ pub mod oil_pump {
                     self.oil.name
                 )));
             }
-            let point = pumps::oil_pump(&self.coefficients, shaft.speed, viscosity, self.relief_pressure);
-            let equivalent_flow = if point.pressure > 0.0 { point.power / point.pressure } else { 0.0 };
-            shaft.set(OUT.pump_pressure, point.pressure);
-            shaft.set(OUT.relief_open, if point.relief_open { 1.0 } else { 0.0 });
+            let (pressure, power, relief_open, delivered_flow, relief_flow) = match &self.model {
+                Model::Correlation { coefficients, relief_pressure } => {
+                    let point = pumps::oil_pump(coefficients, shaft.speed, viscosity, *relief_pressure);
+                    (point.pressure, point.power, point.relief_open, 0.0, 0.0)
+                }
+                Model::Displacement { pump, circuit } => {
+                    let point = pumps::displacement_pump(pump, circuit, shaft.speed, viscosity);
+                    (point.pressure, point.power, point.relief_open, point.delivered_flow, point.relief_flow)
+                }
+            };
+            let equivalent_flow = if pressure > 0.0 { power / pressure } else { 0.0 };
+            shaft.set(OUT.pump_pressure, pressure);
+            shaft.set(OUT.relief_open, if relief_open { 1.0 } else { 0.0 });
             shaft.set(OUT.equivalent_flow, equivalent_flow);
             shaft.set(OUT.oil_viscosity, viscosity);
-            Ok(point.power)
+            shaft.set(OUT.delivered_flow, delivered_flow);
+            shaft.set(OUT.relief_flow, relief_flow);
+            Ok(power)
         }
     }
 }
@@ -936,5 +1163,220 @@ mod tests {
         // A loss at a standing crankshaft cannot be referred to it; NaN speed is an error.
         let mut pump = pump(common_rail_pump::TYPE.example).build();
         assert!(evaluate_at(pump.as_mut(), at_load(EngineMode::Motored, 1.0), &[f64::NAN, f64::NAN]).is_err());
+    }
+
+    /// The displacement fidelity with ASSUMED parameters of a 1.6 l engine's gerotor pump:
+    /// 12 cm3/rev at crank speed; a circuit passing 24 l/min at 4 bar in 10 mPa.s oil (G =
+    /// 4e-4 m3/s x 0.01 Pa.s / 4e5 Pa = 1e-11 m3); C_s = 1e-6 (84 % volumetric efficiency at
+    /// 2000 rpm, 4 bar, 12 mPa.s); C_d = 1e4; C_f = 0.05; relief cracking at 4 bar, 20 l/min/bar.
+    const DISPLACEMENT: &str = "type: oil_pump\nfidelity: displacement\ndisplacement: 12 cm3\n\
+                                circuit_conductance: 1e-11 m3\nslip_coefficient: 1e-6\n\
+                                viscous_drag_coefficient: 1e4\nfriction_coefficient: 0.05\n\
+                                relief_cracking_pressure: 4 bar\nrelief_rate: 20 l/min/bar\n";
+
+    /// The closed forms of the displacement fidelity, written out here from the physics: the
+    /// pressure of the flow balance (relief closed or open) and the shaft torque.
+    struct Closed {
+        d: f64,
+        g: f64,
+        cs: f64,
+        cd: f64,
+        cf: f64,
+        crack: f64,
+        kr: f64,
+    }
+
+    const CLOSED: Closed = Closed {
+        d: 12e-6 / (2.0 * std::f64::consts::PI),
+        g: 1e-11,
+        cs: 1e-6,
+        cd: 1e4,
+        cf: 0.05,
+        crack: 4e5,
+        kr: 20e-3 / 60.0 / 1e5,
+    };
+
+    impl Closed {
+        fn theoretical_flow(&self, omega: f64) -> f64 {
+            self.d * omega
+        }
+        /// `Q_th mu / (G + C_s V_d / (2 pi))`, the gallery pressure while the relief is closed.
+        fn closed_pressure(&self, omega: f64, mu: f64) -> f64 {
+            self.theoretical_flow(omega) * mu / (self.g + self.cs * self.d)
+        }
+        fn torque(&self, omega: f64, mu: f64, dp: f64) -> f64 {
+            self.d * dp + self.cd * self.d * mu * omega + self.cf * self.d * dp
+        }
+    }
+
+    #[test]
+    fn displacement_pressure_below_cracking_is_the_closed_form() {
+        let mut block = pump(DISPLACEMENT).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // 1000 rpm, 10 mPa.s: Q_th = 12 cm3 x 16.667 rev/s = 2e-4 m3/s; C_s V_d / (2 pi) =
+        // 1.909859e-12 m3; dp = 2e-4 x 0.01 / 1.1909859e-11 = 1.679281e5 Pa, below 4 bar.
+        let w = rpm(1000.0);
+        let v = evaluate_at(block.as_mut(), op, &[w, f64::NAN]).unwrap();
+        check_energy(&v, &OIL, w);
+        let dp = v.get(oil_pump::OUT.pump_pressure);
+        let expected = CLOSED.closed_pressure(w, 0.01);
+        assert!(rel(expected, 1.679281e5) < 1e-6, "{expected}");
+        // Measured: 0 (the block and this closed form round alike); 2 ulps allowed.
+        assert!(rel(dp, expected) < 5e-16, "{dp} vs {expected}: {:e}", rel(dp, expected));
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 0.0);
+        assert_eq!(v.get(oil_pump::OUT.relief_flow), 0.0);
+        // Delivered = consumed: Q_th - C_s D dp / mu = G dp / mu.
+        let delivered = v.get(oil_pump::OUT.delivered_flow);
+        assert!(rel(delivered, CLOSED.g * dp / 0.01) < 5e-16, "{:e}", rel(delivered, CLOSED.g * dp / 0.01));
+        assert!(rel(delivered, CLOSED.theoretical_flow(w) - CLOSED.cs * CLOSED.d * dp / 0.01) < 5e-16);
+        // At rest: no flow, no pressure, no power.
+        let v = evaluate_at(block.as_mut(), op, &[0.0, f64::NAN]).unwrap();
+        assert_eq!((v.get(oil_pump::OUT.pump_pressure), v.get(oil_pump::OUT.friction_power)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn displacement_with_the_relief_open_conserves_flow() {
+        let mut block = pump(DISPLACEMENT).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // 4000 rpm, 10 mPa.s: the closed circuit would need 6.72 bar, so the relief opens;
+        // dp = (Q_th + k_r p_crack) / ((G + C_s D) / mu + k_r).
+        let w = rpm(4000.0);
+        let v = evaluate_at(block.as_mut(), op, &[w, f64::NAN]).unwrap();
+        check_energy(&v, &OIL, w);
+        assert!(CLOSED.closed_pressure(w, 0.01) > 6.7e5);
+        assert_eq!(v.get(oil_pump::OUT.relief_open), 1.0);
+        let dp = v.get(oil_pump::OUT.pump_pressure);
+        let qth = CLOSED.theoretical_flow(w);
+        let expected = (qth + CLOSED.kr * CLOSED.crack) / ((CLOSED.g + CLOSED.cs * CLOSED.d) / 0.01 + CLOSED.kr);
+        assert!(rel(dp, expected) < 5e-16, "{dp} vs {expected}");
+        // (8e-4 + 3.3333e-9 x 4e5) / (1.1909859e-11 / 0.01 + 3.3333e-9) = 4.71526e5 Pa.
+        assert!(rel(dp, 4.71526e5) < 1e-5, "{dp}");
+        let (delivered, relief) = (v.get(oil_pump::OUT.delivered_flow), v.get(oil_pump::OUT.relief_flow));
+        // Measured: relief 1.1e-16, balance 4.1e-16, delivered 4.6e-16.
+        assert!(rel(relief, CLOSED.kr * (dp - CLOSED.crack)) < 5e-16);
+        let slip = CLOSED.cs * CLOSED.d * dp / 0.01;
+        let consumed = CLOSED.g * dp / 0.01;
+        // Q_th - Q_s = Q_c + Q_relief.
+        let balance = (qth - slip - (consumed + relief)).abs() / qth;
+        assert!(balance < 1.5e-15, "{balance:e}");
+        assert!(rel(delivered, consumed + relief) < 1.5e-15, "{:e}", rel(delivered, consumed + relief));
+        // The pressure is continuous where the relief cracks: just below and above the speed
+        // at which the closed pressure is 4 bar.
+        let cracking = CLOSED.crack * (CLOSED.g + CLOSED.cs * CLOSED.d) / (0.01 * CLOSED.d);
+        let below = evaluate_at(block.as_mut(), op, &[cracking * (1.0 - 1e-9), f64::NAN]).unwrap();
+        let above = evaluate_at(block.as_mut(), op, &[cracking * (1.0 + 1e-9), f64::NAN]).unwrap();
+        assert_eq!((below.get(oil_pump::OUT.relief_open), above.get(oil_pump::OUT.relief_open)), (0.0, 1.0));
+        assert!(rel(below.get(oil_pump::OUT.pump_pressure), above.get(oil_pump::OUT.pump_pressure)) < 1e-8);
+    }
+
+    #[test]
+    fn displacement_shaft_power_is_torque_times_speed() {
+        // Through a 0.9 drive at 1.2 x crank speed, hot (10 mPa.s) below and above cracking.
+        let yaml = format!("{DISPLACEMENT}drive_ratio: 1.2\ndrive_efficiency: 0.9\n");
+        let mut block = pump(&yaml).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        for crank in [rpm(800.0), rpm(3000.0)] {
+            let v = evaluate_at(block.as_mut(), op, &[crank, f64::NAN]).unwrap();
+            check_energy(&v, &OIL, crank);
+            let w = 1.2 * crank;
+            assert!(rel(v.get(oil_pump::OUT.pump_speed), w) < 1e-15);
+            let dp = v.get(oil_pump::OUT.pump_pressure);
+            let power = CLOSED.torque(w, 0.01, dp) * w;
+            let got = v.get(oil_pump::OUT.friction_power) * 0.9;
+            // Measured: 0 for both; 2 ulps allowed (the drive divides by 0.9).
+            assert!(rel(got, power) < 5e-16, "{got} vs {power}: {:e}", rel(got, power));
+            assert!(rel(v.get(oil_pump::OUT.equivalent_flow), power / dp) < 5e-16);
+        }
+    }
+
+    #[test]
+    fn displacement_takes_more_power_in_cold_oil() {
+        let grade = oil::grade("SAE 15W-40").unwrap();
+        let mut block = TestBuild::new(DISPLACEMENT).oil("oil", grade.clone()).build();
+        let op = at_load(EngineMode::Motored, 1.0);
+        // Measured (mu 256.4 mPa.s at 20 degC, 15.01 mPa.s at 90 degC):
+        //   800 rpm: 108.6 W at 4.418 bar cold, 35.9 W at 2.016 bar hot;
+        //  2000 rpm: 430.2 W at 5.129 bar cold, 189.0 W at 4.200 bar hot;
+        //  4000 rpm: 1389.4 W at 6.312 bar cold, 484.5 W at 5.169 bar hot.
+        for speed in [800.0, 2000.0, 4000.0] {
+            let cold = evaluate_at(block.as_mut(), op, &[rpm(speed), 293.15]).unwrap();
+            let hot = evaluate_at(block.as_mut(), op, &[rpm(speed), 363.15]).unwrap();
+            let (pc, ph) = (cold.get(oil_pump::OUT.friction_power), hot.get(oil_pump::OUT.friction_power));
+            let (dc, dh) = (cold.get(oil_pump::OUT.pump_pressure), hot.get(oil_pump::OUT.pump_pressure));
+            assert!(pc > ph, "{speed} rpm: cold {pc} W, hot {ph} W");
+            assert!(dc > dh, "{speed} rpm: cold {dc} Pa, hot {dh} Pa");
+            // Cold oil opens the relief valve at every speed.
+            assert_eq!(cold.get(oil_pump::OUT.relief_open), 1.0);
+        }
+        // The correlation fidelity goes the other way (the issue's complaint).
+        let mut correlation = TestBuild::new(OIL_PUMP).oil("oil", grade).build();
+        let cold = evaluate_at(correlation.as_mut(), op, &[rpm(2000.0), 293.15]).unwrap();
+        let hot = evaluate_at(correlation.as_mut(), op, &[rpm(2000.0), 363.15]).unwrap();
+        assert!(cold.get(oil_pump::OUT.friction_power) < hot.get(oil_pump::OUT.friction_power));
+    }
+
+    #[test]
+    fn displacement_example_builds_and_round_trips() {
+        let op = at_load(EngineMode::Fired, 1.0);
+        check_catalogue(&oil_pump::TYPE, &OIL, &pump(DISPLACEMENT), op);
+        assert_eq!(oil_pump::TYPE.fidelities, &["correlation", "displacement"]);
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(DISPLACEMENT).unwrap();
+        let printed = serde_yaml::to_string(&spec).unwrap();
+        assert!(printed.starts_with("type: oil_pump\nfidelity: displacement\n"), "{printed}");
+        assert!(!printed.contains("k1"), "{printed}");
+        let again: Box<dyn BlockSpec> = serde_yaml::from_str(&printed).unwrap();
+        assert_eq!(serde_yaml::to_string(&again).unwrap(), printed);
+        let mut a = pump(DISPLACEMENT).build();
+        let mut b = pump(&printed).build();
+        let w = rpm(2500.0);
+        let (va, vb) = (
+            evaluate_at(a.as_mut(), op, &[w, f64::NAN]).unwrap(),
+            evaluate_at(b.as_mut(), op, &[w, f64::NAN]).unwrap(),
+        );
+        assert_eq!(va.values(), vb.values());
+        // The default fidelity prints no `fidelity:` and none of the displacement parameters.
+        let spec: Box<dyn BlockSpec> = serde_yaml::from_str(OIL_PUMP).unwrap();
+        let printed = serde_yaml::to_string(&spec).unwrap();
+        assert!(!printed.contains("fidelity") && !printed.contains("displacement"), "{printed}");
+        // The correlation reports no flows.
+        let mut c = pump(OIL_PUMP).build();
+        let v = evaluate_at(c.as_mut(), op, &[w, f64::NAN]).unwrap();
+        assert_eq!((v.get(oil_pump::OUT.delivered_flow), v.get(oil_pump::OUT.relief_flow)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn displacement_bad_parameters_name_the_parameter() {
+        let cases: [(&str, &str, &str); 9] = [
+            ("displacement: 12 cm3", "displacement: 0 cm3", "displacement"),
+            ("circuit_conductance: 1e-11 m3", "circuit_conductance: -1e-11 m3", "circuit_conductance"),
+            ("slip_coefficient: 1e-6", "slip_coefficient: -1e-6", "slip_coefficient"),
+            ("viscous_drag_coefficient: 1e4", "viscous_drag_coefficient: -1", "viscous_drag_coefficient"),
+            ("friction_coefficient: 0.05", "friction_coefficient: -0.05", "friction_coefficient"),
+            ("relief_cracking_pressure: 4 bar", "relief_cracking_pressure: 0 bar", "relief_cracking_pressure"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 0 l/min/bar", "relief_rate"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 20 l/min/bar\ndrive_ratio: -1", "drive_ratio"),
+            ("relief_rate: 20 l/min/bar", "relief_rate: 20 l/min/bar\nk1: 1.7", "k1"),
+        ];
+        for (from, to, param) in cases {
+            assert!(DISPLACEMENT.contains(from), "{from}");
+            let e = build_err(&DISPLACEMENT.replace(from, to));
+            assert_eq!(e.param.as_deref(), Some(param), "{to}: {e:?}");
+            assert!(e.valid.is_some(), "{to}: {e:?}");
+        }
+        // Each parameter is required by the fidelity.
+        for line in DISPLACEMENT.lines().skip(2) {
+            let param = line.split(':').next().unwrap();
+            let e = build_err(&DISPLACEMENT.replace(&format!("{line}\n"), ""));
+            assert_eq!(e.param.as_deref(), Some(param), "{e:?}");
+            assert!(e.message.contains("requires"), "{e:?}");
+        }
+        // And the correlation's own: k1 missing, or a displacement parameter given to it.
+        let e = build_err(&OIL_PUMP.replace("k1: 1.700583\n", ""));
+        assert_eq!(e.param.as_deref(), Some("k1"));
+        let e = build_err(&format!("{OIL_PUMP}displacement: 12 cm3\n"));
+        assert_eq!(e.param.as_deref(), Some("displacement"));
+        assert!(e.message.contains("fidelity displacement"), "{e:?}");
+        // A relief rate of the wrong dimension is a unit error.
+        assert!(serde_yaml::from_str::<Box<dyn BlockSpec>>(&DISPLACEMENT.replace("20 l/min/bar", "20 bar")).is_err());
     }
 }
