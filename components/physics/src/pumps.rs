@@ -157,8 +157,14 @@ pub fn oil_pump(k: &OilPumpCoefficients, pump_speed: f64, viscosity: f64, relief
 }
 
 /// A positive-displacement pump (gear, gerotor, vane) in Wilson's slip model (W. E. Wilson,
-/// "Positive-displacement pumps and fluid motors", 1950, in the form of H. E. Merritt,
-/// *Hydraulic Control Systems*, 1967, ch. 4, with Merritt's coefficient names). With
+/// "Performance criteria for positive displacement pumps and fluid motors", ASME paper
+/// 48-SA-14, 1948, and "Positive-displacement pumps and fluid motors", 1950; in the form of
+/// H. E. Merritt, *Hydraulic Control Systems*, 1967, ch. 4, with Merritt's coefficient names:
+/// dimensionless slip, viscous and Coulomb coefficients, the same three a commercial flow
+/// solver's positive-displacement pump element takes from Wilson; the SAE 2012-01-2041 gear-pump
+/// measurements follow this "classic pump efficiency model" in volumetric and overall
+/// efficiency, with the mechanical efficiency falling below it at low Stribeck numbers, where
+/// the gears run in mixed lubrication). With
 /// `D = V_d / (2 pi)` the displacement per radian and `omega = 2 pi n` the pump speed:
 ///
 /// - delivered flow `Q = D omega - C_s D dp / mu` (theoretical flow `Q_th = V_d n` less the
