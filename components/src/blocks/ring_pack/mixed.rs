@@ -122,6 +122,34 @@ impl MixedModel {
         }
     }
 
+    /// The face conditions of ring `r` at piston position `z` moving at `velocity`: the oil's
+    /// viscosity at the liner temperature under the ring's centre (`uniform` where the liner
+    /// has no profile), the gas pressures above, below and behind it, and the starved supply
+    /// ahead of its leading edge; returned with that liner temperature.
+    fn face_conditions(
+        &self,
+        r: usize,
+        z: f64,
+        velocity: f64,
+        uniform: f64,
+        above: f64,
+        below: f64,
+        behind: f64,
+    ) -> Result<(FaceConditions, f64), BlockError> {
+        let (centre, leading, _) = self.liner_positions(r, z, velocity);
+        let temperature = self.liner_temperature.at(centre, uniform);
+        let viscosity = oil_viscosity(&self.oil, temperature)?;
+        let conditions = FaceConditions {
+            speed: velocity,
+            viscosity,
+            p_above: above,
+            p_below: below,
+            p_between: behind,
+            supply: self.supply(r, leading, velocity),
+        };
+        Ok((conditions, temperature))
+    }
+
     /// `compute`: the film of every ring at its state.
     fn compute_mixed(
         &mut self,
@@ -148,18 +176,8 @@ impl MixedModel {
         let mut results = vec![RingResult::default(); n];
         for r in 0..n {
             let (h, hdot) = (x[r], x[n + r]);
-            let (centre, leading, _) = m.liner_positions(r, z, velocity);
-            let temperature = m.liner_temperature.at(centre, uniform);
-            let viscosity = oil_viscosity(&m.oil, temperature)?;
             let p = pressures[r];
-            let conditions = FaceConditions {
-                speed: velocity,
-                viscosity,
-                p_above: p.above,
-                p_below: p.below,
-                p_between: p.behind,
-                supply: m.supply(r, leading, velocity),
-            };
+            let (conditions, temperature) = m.face_conditions(r, z, velocity, uniform, p.above, p.below, p.behind)?;
             let twist = match (m.twist_states, m.rings[r].twist) {
                 (Some(k), Some(_)) => {
                     let theta = x[k + r];
@@ -230,18 +248,8 @@ impl MixedModel {
         let direction = regularised_sign(velocity, pack.regularisation_velocity);
         let order: Vec<usize> = if velocity >= 0.0 { (0..n).collect() } else { (0..n).rev().collect() };
         for r in order {
-            let (centre, leading, _) = m.liner_positions(r, z, velocity);
-            let temperature = m.liner_temperature.at(centre, uniform);
-            let viscosity = oil_viscosity(&m.oil, temperature)?;
             let p = pressures[r];
-            let conditions = FaceConditions {
-                speed: velocity,
-                viscosity,
-                p_above: p.above,
-                p_below: p.below,
-                p_between: p.behind,
-                supply: m.supply(r, leading, velocity),
-            };
+            let (conditions, temperature) = m.face_conditions(r, z, velocity, uniform, p.above, p.below, p.behind)?;
             let load = RingLoad { temperature, pressures: p, direction, bore };
             let step = m.film_step(r, x, dt, &conditions, &load)?;
             x[r] = step.h;
